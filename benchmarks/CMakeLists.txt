@@ -1,0 +1,13 @@
+add_library(handover_cli_lib cli/cli_args.cc cli/image_io.cc cli/cmd_fk.cc cli/cmd_render.cc)
+target_include_directories(handover_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(handover_cli_lib PUBLIC handover_sim nlohmann_json::nlohmann_json
+  PRIVATE opencv_core opencv_imgcodecs)
+
+add_executable(handover cli/main.cc)
+target_link_libraries(handover PRIVATE handover_cli_lib)
+
+# Micro-benchmarks (Google Benchmark), built to build/bin/.
+foreach(name bench_kinematics bench_physics bench_render)
+  add_executable(${name} micro/${name}.cc)
+  target_link_libraries(${name} PRIVATE handover_sim benchmark::benchmark benchmark::benchmark_main)
+endforeach()

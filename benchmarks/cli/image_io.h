@@ -1,0 +1,17 @@
+#pragma once
+// Writes RGBD frames as images: colour PNG, depth as 16-bit PNG in millimetres, segmentation.
+#include <string>
+
+#include "perception/rgbd_frame.h"
+
+namespace handover {
+
+void writeColorPng(const RgbdFrame& frame, const std::string& path);
+// 0 = no return; depths beyond 65.535 m saturate.
+void writeDepthPng(const RgbdFrame& frame, const std::string& path);
+// Each id gets a distinct colour (background black): for looking at.
+void writeSegmentationPng(const RgbdFrame& frame, const std::string& path);
+// 16-bit: id + 1, 0 = background: for reading back.
+void writeSegmentationIdsPng(const RgbdFrame& frame, const std::string& path);
+
+}  // namespace handover

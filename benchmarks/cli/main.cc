@@ -1,0 +1,43 @@
+// handover: the command-line front end of the simulation and benchmark harness.
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include "benchmarks/cli/cli_args.h"
+#include "benchmarks/cli/commands.h"
+#include "controller/common/input_error.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: handover <command> [options]\n"
+    "commands:\n"
+    "  fk     --q q1,q2,q3,q4,q5,q6,q7       poses of flange, hand and TCP in the base frame (JSON)\n"
+    "  render --out DIR [--width W] [--height H] [--shadows 0|1]\n"
+    "                                        colour PNG, depth PNG (uint16 mm), segmentation of the default scene\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace handover;
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    std::cout << kUsage;
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  try {
+    if (command == "fk") return cli::runFk(argc, argv);
+    if (command == "render") return cli::runRender(argc, argv);
+    std::cerr << "handover: unknown command '" << command << "'\n" << kUsage;
+    return 2;
+  } catch (const cli::UsageError& e) {
+    std::cerr << "handover " << command << ": " << e.what() << "\n";
+    return 2;
+  } catch (const InputError& e) {
+    std::cerr << "handover " << command << ": " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "handover " << command << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}

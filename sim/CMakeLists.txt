@@ -1,0 +1,15 @@
+add_library(handover_sim
+  mjcf_xml.cc
+  osmesa_context.cc
+  panda_hardware.cc
+  rgbd_camera.cc
+  scene_builder.cc
+  sim_robot.cc
+  urdf_to_mjcf.cc
+  world.cc
+)
+target_include_directories(handover_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(handover_sim PRIVATE HANDOVER_DEFAULT_SCENES_DIR="${HANDOVER_DEFAULT_SCENES_DIR}")
+target_link_libraries(handover_sim
+  PUBLIC handover_controller handover_perception mujoco::mujoco
+  PRIVATE PkgConfig::TINYXML2 PkgConfig::OSMESA)

@@ -1,0 +1,90 @@
+#include "sim/panda_hardware.h"
+
+#include "controller/common/input_error.h"
+#include "sim/mjcf_xml.h"
+#include "sim/panda_names.h"
+#include "sim/urdf_to_mjcf.h"
+
+namespace handover {
+namespace {
+
+tinyxml2::XMLElement* required(tinyxml2::XMLElement* root, const char* tag, const std::string& name) {
+  tinyxml2::XMLElement* e = mjcf::findNamed(root, tag, name);
+  if (!e) throw InputError("panda model", std::string(tag) + " '" + name + "'", "missing from the URDF");
+  return e;
+}
+
+void exclude(tinyxml2::XMLElement* contact, const char* a, const char* b) {
+  tinyxml2::XMLElement* e = contact->InsertNewChildElement("exclude");
+  e->SetAttribute("body1", a);
+  e->SetAttribute("body2", b);
+}
+
+}  // namespace
+
+void addPandaHardware(tinyxml2::XMLDocument& doc, const JointLimits& limits,
+                      const std::array<std::string, kDof>& joint_names, const PandaServoGains& g) {
+  using namespace panda;
+  tinyxml2::XMLElement* root = doc.FirstChildElement("mujoco");
+  tinyxml2::XMLElement* actuators = mjcf::section(root, "actuator");
+  const auto servos = servoActuators();
+  for (int i = 0; i < kDof; ++i) {
+    required(root, "joint", joint_names[i])->SetAttribute("armature", mjcf::num(g.armature).c_str());
+    tinyxml2::XMLElement* a = actuators->InsertNewChildElement("general");
+    a->SetAttribute("name", servos[i]);
+    a->SetAttribute("joint", joint_names[i].c_str());
+    a->SetAttribute("gainprm", "1");
+    a->SetAttribute("biasprm", ("0 " + mjcf::num(-g.kp[i]) + " " + mjcf::num(-g.kv[i])).c_str());
+    a->SetAttribute("forcerange", (mjcf::num(-limits.tau_max[i]) + " " + mjcf::num(limits.tau_max[i])).c_str());
+  }
+
+  // Gripper: one drive on the sum of the finger positions (the width); the URDF's mimic keeps them equal.
+  tinyxml2::XMLElement* tendon = mjcf::section(root, "tendon")->InsertNewChildElement("fixed");
+  tendon->SetAttribute("name", kWidthTendon);
+  for (const char* j : {kFingerJoint1, kFingerJoint2}) {
+    required(root, "joint", j);
+    tinyxml2::XMLElement* e = tendon->InsertNewChildElement("joint");
+    e->SetAttribute("joint", j);
+    e->SetAttribute("coef", 1);
+  }
+  tinyxml2::XMLElement* grip = actuators->InsertNewChildElement("general");
+  grip->SetAttribute("name", kGripperActuator);
+  grip->SetAttribute("tendon", kWidthTendon);
+  grip->SetAttribute("gainprm", mjcf::num(g.gripper_kp).c_str());
+  grip->SetAttribute("biasprm", ("0 " + mjcf::num(-g.gripper_kp) + " " + mjcf::num(-g.gripper_kv)).c_str());
+  grip->SetAttribute("forcerange", "-100 100");  // SimRobot narrows it to the commanded grasp force
+
+  // Finger pads: high friction with torsional friction, so a pinched object neither slides nor spins.
+  for (const char* finger : {kLeftFinger, kRightFinger}) {
+    tinyxml2::XMLElement* body = required(root, "body", finger);
+    for (auto* geom = body->FirstChildElement("geom"); geom; geom = geom->NextSiblingElement("geom")) {
+      if (geom->IntAttribute("group") != kCollisionGroup) continue;
+      geom->SetAttribute("friction", (mjcf::num(g.finger_friction) + " 0.02 0.0001").c_str());
+      geom->SetAttribute("condim", 4);
+    }
+  }
+
+  tinyxml2::XMLElement* ft = required(root, "body", kHandBody)->InsertFirstChild(doc.NewElement("site"))->ToElement();
+  ft->SetAttribute("name", kFtSite);
+  ft->SetAttribute("size", "0.005");
+  ft->SetAttribute("group", 4);
+  tinyxml2::XMLElement* tcp = required(root, "body", kTcpBody)->InsertNewChildElement("site");
+  tcp->SetAttribute("name", kTcpSite);
+  tcp->SetAttribute("size", "0.005");
+  tcp->SetAttribute("group", 4);
+
+  tinyxml2::XMLElement* sensors = mjcf::section(root, "sensor");
+  tinyxml2::XMLElement* f = sensors->InsertNewChildElement("force");
+  f->SetAttribute("name", kForceSensor);
+  f->SetAttribute("site", kFtSite);
+  tinyxml2::XMLElement* t = sensors->InsertNewChildElement("torque");
+  t->SetAttribute("name", kTorqueSensor);
+  t->SetAttribute("site", kFtSite);
+
+  // Bodies joined through the massless flange (link8) and the closed fingers touch by design.
+  tinyxml2::XMLElement* contact = mjcf::section(root, "contact");
+  exclude(contact, "panda_link7", kHandBody);
+  exclude(contact, kLeftFinger, kRightFinger);
+}
+
+}  // namespace handover

@@ -1,0 +1,29 @@
+#pragma once
+// What MJCF adds to the Panda converted from its URDF: joint servos, the gripper drive, the flange
+// force/torque sensor, TCP site, finger-pad friction, motor armature and contact exclusions.
+#include <tinyxml2.h>
+
+#include <array>
+#include <string>
+
+#include "controller/common/types.h"
+#include "controller/kinematics/joint_limits.h"
+
+namespace handover {
+
+struct PandaServoGains {
+  // Joint-space PD gains (Nm/rad, Nm s/rad) that behave well in MuJoCo at 1 kHz.
+  Vec7 kp = (Vec7() << 4500, 4500, 3500, 3500, 2000, 2000, 2000).finished();
+  Vec7 kv = (Vec7() << 450, 450, 350, 350, 200, 200, 200).finished();
+  double armature = 0.1;        // kg m^2, reflected motor inertia per arm joint
+  double gripper_kp = 2000.0;   // N/m on the finger width
+  double gripper_kv = 100.0;    // N s/m
+  double finger_friction = 1.5;  // sliding friction of the finger pads
+};
+
+// `doc` already holds the converted robot (appendUrdfRobot). Joint servos are single actuators whose force
+// is ctrl - kp q - kv dq, clamped to the effort limit, so SimRobot sets ctrl = kp q_d + kv dq_d + gravity.
+void addPandaHardware(tinyxml2::XMLDocument& doc, const JointLimits& limits,
+                      const std::array<std::string, kDof>& joint_names, const PandaServoGains& gains);
+
+}  // namespace handover

@@ -1,0 +1,39 @@
+#pragma once
+// Composes the simulated world as MJCF text: scenes/world/world.xml, the Panda converted from
+// scenes/panda/panda.urdf with its hardware (joint servos, gripper, F/T sensor), the RGBD camera and
+// any extra MJCF fragments (objects, the human, test fixtures).
+#include <string>
+#include <vector>
+
+#include "controller/common/types.h"
+#include "sim/panda_hardware.h"
+
+namespace handover {
+
+// Like the paper's Azure Kinect: 1280x720 colour, about 90 x 59 degrees field of view.
+struct CameraConfig {
+  std::string name = "rgbd";
+  Eigen::Vector3d position{-0.30, -0.50, 0.70};  // base frame, m: beside and behind the robot
+  Eigen::Vector3d target{0.60, 0.00, 0.25};      // looks at the handover zone in front of the robot
+  int width = 1280;
+  int height = 720;
+  double fovy_deg = 59.0;
+};
+
+struct SceneConfig {
+  std::string scenes_dir;  // defaults to scenesDir()
+  CameraConfig camera;
+  PandaServoGains servo;
+  std::vector<std::string> extra_mjcf;  // fragments with a <mujoco> root, merged into the scene
+};
+
+std::string buildSceneMjcf(const SceneConfig& config);
+
+// The scenes/ folder: $HANDOVER_SCENES_DIR if set, else the source tree's scenes/ (set at build time).
+std::string scenesDir();
+std::string pandaUrdfPath(const std::string& scenes_dir);
+
+// Camera orientation as MJCF xyaxes: looks from `position` at `target` with the image's up toward +z.
+std::string lookAtXyAxes(const Eigen::Vector3d& position, const Eigen::Vector3d& target);
+
+}  // namespace handover
