@@ -7,10 +7,12 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build_type=Release
 build_dir="$here/build"
+extra=()
 do_build=1
 for arg in "$@"; do
   case "$arg" in
-    --asan) build_type=Asan; build_dir="$here/build-asan" ;;
+    # The sanitizer build is also the portable one (no -march=native).
+    --asan) build_type=Asan; build_dir="$here/build-asan"; extra=(-DHANDOVER_NATIVE=OFF) ;;
     --no-build) do_build=0 ;;
     *) echo "setup.sh: unknown argument '$arg' (expected --asan or --no-build)" >&2; exit 2 ;;
   esac
@@ -40,5 +42,5 @@ fi
 [ "$do_build" -eq 1 ] || exit 0
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" "${launcher[@]}" >/dev/null
+cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" "${launcher[@]}" "${extra[@]}" >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"

@@ -34,6 +34,7 @@ void addPandaHardware(tinyxml2::XMLDocument& doc, const JointLimits& limits,
     a->SetAttribute("name", servos[i]);
     a->SetAttribute("joint", joint_names[i].c_str());
     a->SetAttribute("gainprm", "1");
+    a->SetAttribute("biastype", "affine");
     a->SetAttribute("biasprm", ("0 " + mjcf::num(-g.kp[i]) + " " + mjcf::num(-g.kv[i])).c_str());
     a->SetAttribute("forcerange", (mjcf::num(-limits.tau_max[i]) + " " + mjcf::num(limits.tau_max[i])).c_str());
   }
@@ -51,6 +52,7 @@ void addPandaHardware(tinyxml2::XMLDocument& doc, const JointLimits& limits,
   grip->SetAttribute("name", kGripperActuator);
   grip->SetAttribute("tendon", kWidthTendon);
   grip->SetAttribute("gainprm", mjcf::num(g.gripper_kp).c_str());
+  grip->SetAttribute("biastype", "affine");
   grip->SetAttribute("biasprm", ("0 " + mjcf::num(-g.gripper_kp) + " " + mjcf::num(-g.gripper_kv)).c_str());
   grip->SetAttribute("forcerange", "-100 100");  // SimRobot narrows it to the commanded grasp force
 
@@ -61,6 +63,11 @@ void addPandaHardware(tinyxml2::XMLDocument& doc, const JointLimits& limits,
       if (geom->IntAttribute("group") != kCollisionGroup) continue;
       geom->SetAttribute("friction", (mjcf::num(g.finger_friction) + " 0.02 0.0001").c_str());
       geom->SetAttribute("condim", 4);
+      // Contact stiffness scales with the light fingers' mass: a short time constant keeps a 40 N grasp
+      // from sinking millimetres into the object.
+      geom->SetAttribute("solref", (mjcf::num(g.finger_solref_timeconst) + " 1").c_str());
+      geom->SetAttribute("solimp", "0.95 0.99 0.001");
+      geom->SetAttribute("priority", 1);  // the pads, not the object, set the contact parameters
     }
   }
 
@@ -81,10 +88,8 @@ void addPandaHardware(tinyxml2::XMLDocument& doc, const JointLimits& limits,
   t->SetAttribute("name", kTorqueSensor);
   t->SetAttribute("site", kFtSite);
 
-  // Bodies joined through the massless flange (link8) and the closed fingers touch by design.
-  tinyxml2::XMLElement* contact = mjcf::section(root, "contact");
-  exclude(contact, "panda_link7", kHandBody);
-  exclude(contact, kLeftFinger, kRightFinger);
+  // The closed fingers touch by design.
+  exclude(mjcf::section(root, "contact"), kLeftFinger, kRightFinger);
 }
 
 }  // namespace handover

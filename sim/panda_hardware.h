@@ -19,6 +19,7 @@ struct PandaServoGains {
   double gripper_kp = 2000.0;   // N/m on the finger width
   double gripper_kv = 100.0;    // N s/m
   double finger_friction = 1.5;  // sliding friction of the finger pads
+  double finger_solref_timeconst = 0.004;  // s, contact time constant of the pads (>= 2 timesteps)
 };
 
 // `doc` already holds the converted robot (appendUrdfRobot). Joint servos are single actuators whose force

@@ -13,8 +13,8 @@ namespace handover {
 // Like the paper's Azure Kinect: 1280x720 colour, about 90 x 59 degrees field of view.
 struct CameraConfig {
   std::string name = "rgbd";
-  Eigen::Vector3d position{-0.30, -0.50, 0.70};  // base frame, m: beside and behind the robot
-  Eigen::Vector3d target{0.60, 0.00, 0.25};      // looks at the handover zone in front of the robot
+  Eigen::Vector3d position{0.10, -1.10, 0.90};  // base frame, m: beside the robot, on its right
+  Eigen::Vector3d target{0.60, 0.00, 0.25};     // looks at the handover zone in front of the robot
   int width = 1280;
   int height = 720;
   double fovy_deg = 59.0;

@@ -109,6 +109,21 @@ void appendLink(const UrdfModel& urdf, const urdf::LinkConstSharedPtr& link, tin
   for (const urdf::LinkSharedPtr& child : link->child_links) appendLink(urdf, child, body, equality);
 }
 
+// URDF neighbours never collide with each other (as MoveIt treats adjacent links). MuJoCo filters only
+// direct parents, and not at all where the parent is welded to the world or is a massless fixed link.
+void excludeNeighbours(const urdf::LinkConstSharedPtr& link, tinyxml2::XMLElement* contact) {
+  if (!link->collision_array.empty()) {
+    urdf::LinkConstSharedPtr ancestor = link->getParent();
+    while (ancestor && ancestor->collision_array.empty()) ancestor = ancestor->getParent();
+    if (ancestor) {
+      tinyxml2::XMLElement* e = contact->InsertNewChildElement("exclude");
+      e->SetAttribute("body1", ancestor->name.c_str());
+      e->SetAttribute("body2", link->name.c_str());
+    }
+  }
+  for (const urdf::LinkSharedPtr& child : link->child_links) excludeNeighbours(child, contact);
+}
+
 }  // namespace
 
 void appendUrdfRobot(const UrdfModel& urdf, tinyxml2::XMLDocument& doc) {
@@ -117,6 +132,7 @@ void appendUrdfRobot(const UrdfModel& urdf, tinyxml2::XMLDocument& doc) {
   tinyxml2::XMLElement* worldbody = mjcf::section(root, "worldbody");
   tinyxml2::XMLElement* equality = mjcf::section(root, "equality");
   appendLink(urdf, urdf.model->getRoot(), worldbody, equality);
+  excludeNeighbours(urdf.model->getRoot(), mjcf::section(root, "contact"));
   if (!equality->FirstChildElement()) root->DeleteChild(equality);
 }
 

@@ -5,7 +5,8 @@
 // Mapping: links -> bodies (fixed joints give welded bodies, names kept); revolute -> hinge, prismatic ->
 // slide (with their ranges); <inertial> -> <inertial>; collision shapes -> geoms in group 3 (box, sphere;
 // a cylinder becomes a capsule of the same radius and length, a slightly larger volume); visual shapes ->
-// non-colliding geoms in group 1; <mimic> -> a joint equality constraint.
+// non-colliding geoms in group 1; <mimic> -> a joint equality constraint; each link's contacts with its
+// nearest colliding ancestor are excluded.
 #include <tinyxml2.h>
 
 #include "controller/kinematics/urdf_model.h"

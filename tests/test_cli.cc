@@ -1,0 +1,80 @@
+// The `handover` program: JSON output of fk, files written by render, exit code 2 on bad input.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sys/wait.h>
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(HANDOVER_CLI) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+TEST(Cli, FkPrintsPosesAsJson) {
+  const Result r = run("fk --q 0,-0.7853981633974483,0,-2.356194490192345,0,1.5707963267948966,0.7853981633974483");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* frame : {"flange", "hand", "tcp"}) {
+    ASSERT_TRUE(j.contains(frame)) << frame;
+    EXPECT_EQ(j[frame]["pos"].size(), 3u);
+    EXPECT_EQ(j[frame]["quat"].size(), 4u);
+  }
+  EXPECT_NEAR(j["tcp"]["pos"][2].get<double>(), j["flange"]["pos"][2].get<double>() - 0.1034, 1e-9);
+  EXPECT_NEAR(j["flange"]["pos"][0].get<double>(), 0.307, 1e-3);
+}
+
+TEST(Cli, BadArgumentsExitWithCode2AndSayWhy) {
+  struct Case {
+    const char* args;
+    const char* says;
+  };
+  for (const Case& c : {Case{"", "usage"}, Case{"nosuchcommand", "unknown command"},
+                        Case{"fk", "missing required option '--q'"}, Case{"fk --q 1,2,3", "expected 7"},
+                        Case{"fk --q 0,0,0,-1,0,1,nan", "not a finite number"},
+                        Case{"fk --q 0,0,0,0,0,1,0", "joint 4"}, Case{"fk --q 0,0,0,-1,0,1,0 --bogus 1", "unknown option"},
+                        Case{"render", "missing required option '--out'"},
+                        Case{"render --out /tmp/x --width 0", "--width"}}) {
+    const Result r = run(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.says), std::string::npos) << c.args << "\n" << r.out;
+  }
+}
+
+TEST(Cli, RenderWritesColourDepthAndSegmentation) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "handover_cli_render_test";
+  std::filesystem::remove_all(dir);
+  const Result r = run("render --out " + dir.string() + " --width 320 --height 180 --shadows 0");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const cv::Mat color = cv::imread((dir / "color.png").string(), cv::IMREAD_UNCHANGED);
+  const cv::Mat depth = cv::imread((dir / "depth.png").string(), cv::IMREAD_UNCHANGED);
+  const cv::Mat seg = cv::imread((dir / "segmentation.png").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(color.empty());
+  ASSERT_FALSE(depth.empty());
+  ASSERT_FALSE(seg.empty());
+  EXPECT_EQ(color.cols, 320);
+  EXPECT_EQ(color.type(), CV_8UC3);
+  EXPECT_EQ(depth.type(), CV_16UC1);
+  // The centre pixel looks at the handover zone about a metre and a half away.
+  const uint16_t mm = depth.at<uint16_t>(90, 160);
+  EXPECT_GT(mm, 800);
+  EXPECT_LT(mm, 3000);
+  EXPECT_TRUE(std::filesystem::exists(dir / "camera.json"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
