@@ -13,7 +13,8 @@ option(HANDOVER_NATIVE "Tune for this machine's CPU (-march=native)" ON)
 option(HANDOVER_WERROR "Treat warnings as errors" ON)
 
 # Sanitizer build type: ASan + UBSan, optimised enough to keep the physics tests quick.
-set(CMAKE_CXX_FLAGS_ASAN "-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined")
+# GCC documents that sanitizers can cause false -Wmaybe-uninitialized warnings (seen in libstdc++'s regex).
+set(CMAKE_CXX_FLAGS_ASAN "-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -Wno-maybe-uninitialized")
 set(CMAKE_C_FLAGS_ASAN "${CMAKE_CXX_FLAGS_ASAN}")
 set(CMAKE_EXE_LINKER_FLAGS_ASAN "-fsanitize=address,undefined")
 set(CMAKE_SHARED_LINKER_FLAGS_ASAN "-fsanitize=address,undefined")

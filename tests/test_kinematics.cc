@@ -4,7 +4,6 @@
 
 #include <fstream>
 #include <random>
-#include <regex>
 #include <sstream>
 
 #include "controller/common/input_error.h"
@@ -24,6 +23,12 @@ std::string readFile(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const size_t at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? s : s.replace(at, from.size(), to);
 }
 
 Vec7 randomQ(const KinematicChain& chain, std::mt19937& rng) {
@@ -83,8 +88,8 @@ TEST(Kinematics, FkMatchesMujocoBodiesOfTheSceneOn200Configurations) {
 TEST(Kinematics, FkMatchesMujocosOwnUrdfImport) {
   // MuJoCo's URDF parser is independent of ours: load the same file with it (keeping static links).
   std::string urdf = readFile(kUrdf);
-  urdf = std::regex_replace(urdf, std::regex("<robot name=\"panda\">"),
-                            "<robot name=\"panda\"><mujoco><compiler discardvisual=\"true\" fusestatic=\"false\" "
+  urdf = replaced(urdf, "<robot name=\"panda\">",
+                  "<robot name=\"panda\"><mujoco><compiler discardvisual=\"true\" fusestatic=\"false\" "
                             "autolimits=\"true\"/></mujoco>");
   auto world = World::fromXml(urdf, "panda.urdf via MuJoCo");
   const KinematicChain chain = KinematicChain::fromUrdfFile(kUrdf);
@@ -170,11 +175,11 @@ TEST(Kinematics, MalformedUrdfsGiveClearErrors) {
   const std::string good = readFile(kUrdf);
   expectUrdfError(good.substr(0, good.size() / 2), "malformed XML");
   expectUrdfError("<robt name='x'/>", "no <robot> root");
-  expectUrdfError(std::regex_replace(good, std::regex("<motion_limits acceleration=\"10\" jerk=\"5000\"/>"), ""),
+  expectUrdfError(replaced(good, "<motion_limits acceleration=\"10\" jerk=\"5000\"/>", ""),
                   "joint 'panda_joint3': missing <motion_limits");
   expectUrdfError(good, "has 5 revolute joints, expected 7", "panda_link5");
   expectUrdfError(good, "link 'no_such_link': no such link", "no_such_link");
-  expectUrdfError(std::regex_replace(good, std::regex("<joint name=\"panda_joint2\" type=\"revolute\">"),
+  expectUrdfError(replaced(good, "<joint name=\"panda_joint2\" type=\"revolute\">",
                                      "<joint name=\"panda_joint2\" type=\"prismatic\">"),
                   "joint 'panda_joint2': only revolute and fixed joints");
 }
