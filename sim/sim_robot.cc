@@ -65,7 +65,6 @@ void SimRobot::gripperStep() {
   if (action_ != Action::kIdle) {
     const double step = speed_ * dt;
     width_ref_ += std::clamp(target_width_ - width_ref_, -step, step);
-    action_time_ += dt;
     const bool stopped = std::abs(d->ten_velocity[width_tendon_]) < config_.stall_speed;
     stalled_for_ = stopped ? stalled_for_ + dt : 0.0;
     const bool ref_arrived = width_ref_ == target_width_;
@@ -89,35 +88,31 @@ void SimRobot::finishAction(bool success) {
   last_success_ = success;
 }
 
-bool SimRobot::move(double width, double speed) {
-  if (!validMove(config_.gripper, width, speed)) return false;
+void SimRobot::startAction(Action action, double target_width, double speed, double force) {
+  // The drive pushes with at most `force`: this World's model is its own, so the cap is set on it.
   mjModel* m = world_.model();
-  m->actuator_forcerange[2 * gripper_actuator_] = -config_.gripper_move_force;
-  m->actuator_forcerange[2 * gripper_actuator_ + 1] = config_.gripper_move_force;
-  action_ = Action::kMove;
-  target_width_ = width;
+  m->actuator_forcerange[2 * gripper_actuator_] = -force;
+  m->actuator_forcerange[2 * gripper_actuator_ + 1] = force;
+  action_ = action;
+  target_width_ = target_width;
   speed_ = speed;
-  stalled_for_ = action_time_ = 0;
+  stalled_for_ = 0;
   grasped_ = false;
   width_ref_ = gripperWidth();
+}
+
+bool SimRobot::move(double width, double speed) {
+  if (!validMove(config_.gripper, width, speed)) return false;
+  startAction(Action::kMove, width, speed, config_.gripper_move_force);
   return true;
 }
 
 bool SimRobot::grasp(double width, double speed, double force, double eps_inner, double eps_outer) {
   if (!validGrasp(config_.gripper, width, speed, force, eps_inner, eps_outer)) return false;
-  // The drive squeezes with at most `force`: this World's model is its own, so the cap is set on it.
-  mjModel* m = world_.model();
-  m->actuator_forcerange[2 * gripper_actuator_] = -force;
-  m->actuator_forcerange[2 * gripper_actuator_ + 1] = force;
-  action_ = Action::kGrasp;
-  target_width_ = 0.0;  // close until something stops the fingers
   expected_width_ = width;
   eps_inner_ = eps_inner;
   eps_outer_ = eps_outer;
-  speed_ = speed;
-  stalled_for_ = action_time_ = 0;
-  grasped_ = false;
-  width_ref_ = gripperWidth();
+  startAction(Action::kGrasp, 0.0, speed, force);  // close until something stops the fingers
   return true;
 }
 

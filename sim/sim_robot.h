@@ -48,6 +48,7 @@ class SimRobot final : public RobotHardware, public Gripper {
   enum class Action { kIdle, kMove, kGrasp };
   void firmwareStep();
   void gripperStep();
+  void startAction(Action action, double target_width, double speed, double force);
   void finishAction(bool success);
 
   World& world_;
@@ -62,7 +63,7 @@ class SimRobot final : public RobotHardware, public Gripper {
   // Gripper firmware state.
   Action action_ = Action::kIdle;
   double width_ref_, target_width_ = 0, speed_ = 0, expected_width_ = 0, eps_inner_ = 0, eps_outer_ = 0;
-  double stalled_for_ = 0, action_time_ = 0;
+  double stalled_for_ = 0;
   bool grasped_ = false, last_success_ = false;
 };
 

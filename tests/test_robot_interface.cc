@@ -11,6 +11,18 @@
 namespace handover {
 namespace {
 
+// Speeds joint `j` up with jerk `jerk` (acceleration capped at `acc_cap`) until the robot refuses a command.
+ReturnType rampUntilRefused(RobotHardware& robot, int j, double jerk, double acc_cap) {
+  JointVelocities cmd;
+  double a = 0;
+  for (int steps = 0; steps < 100000; ++steps) {
+    a = std::min(a + jerk * robot.period(), acc_cap);
+    cmd.dq[j] += a * robot.period();
+    if (robot.write(cmd) != ReturnType::kOk) return ReturnType::kError;
+  }
+  return ReturnType::kOk;
+}
+
 class MockRobotTest : public ::testing::Test {
  protected:
   MockRobotTest()
@@ -103,17 +115,8 @@ TEST_F(MockRobotTest, EachLimitIsEnforcedAndNamed) {
 TEST_F(MockRobotTest, AccelerationVelocityAndPositionLimits) {
   activate();
   const JointLimits& L = chain_.limits();
-  const double dt = robot_.period();
-  // Ramp joint 6 with the largest jerk allowed until acceleration would pass its limit.
-  JointVelocities cmd;
-  double a = 0;
-  ReturnType r = ReturnType::kOk;
-  while (r == ReturnType::kOk && a < 2 * L.ddq_max[5]) {
-    a += 0.99 * L.dddq_max[5] * dt;
-    cmd.dq[5] += a * dt;
-    r = robot_.write(cmd);
-  }
-  EXPECT_EQ(r, ReturnType::kError);
+  // Ramp joint 6 with nearly the largest jerk allowed until acceleration would pass its limit.
+  EXPECT_EQ(rampUntilRefused(robot_, 5, 0.99 * L.dddq_max[5], 2 * L.ddq_max[5]), ReturnType::kError);
   EXPECT_NE(robot_.lastError().find("acceleration"), std::string::npos) << robot_.lastError();
 
   // Position: joint 4's upper limit is -0.0698; walk toward it within the other limits.
@@ -134,18 +137,8 @@ TEST_F(MockRobotTest, AccelerationVelocityAndPositionLimits) {
 TEST_F(MockRobotTest, VelocityLimitRejected) {
   activate();
   const JointLimits& L = chain_.limits();
-  const double dt = robot_.period();
   // Within jerk and acceleration limits, speed up joint 1 until it would pass 2.175 rad/s.
-  JointVelocities cmd;
-  double a = 0;
-  ReturnType r = ReturnType::kOk;
-  int steps = 0;
-  while (r == ReturnType::kOk && steps++ < 100000) {
-    a = std::min(a + 0.5 * L.dddq_max[0] * dt, 0.9 * L.ddq_max[0]);
-    cmd.dq[0] += a * dt;
-    r = robot_.write(cmd);
-  }
-  EXPECT_EQ(r, ReturnType::kError);
+  EXPECT_EQ(rampUntilRefused(robot_, 0, 0.5 * L.dddq_max[0], 0.9 * L.ddq_max[0]), ReturnType::kError);
   EXPECT_NE(robot_.lastError().find("joint 1 velocity"), std::string::npos) << robot_.lastError();
   RobotState s;
   robot_.read(s);
