@@ -1,0 +1,68 @@
+#pragma once
+// Float SIMD lanes with GCC vector extensions: one lane per MPC particle. The lane count follows the
+// instruction set (16 with AVX-512, 8 with AVX2, else 4); results do not depend on it beyond float
+// rounding. The same cost code also runs on `double` (the scalar reference), so every helper has both.
+#include <cmath>
+
+namespace handover::simd {
+
+#if defined(__AVX512F__)
+constexpr int kLanes = 16;
+#elif defined(__AVX2__)
+constexpr int kLanes = 8;
+#else
+constexpr int kLanes = 4;
+#endif
+
+typedef float vf __attribute__((vector_size(kLanes * sizeof(float))));
+typedef int vi __attribute__((vector_size(kLanes * sizeof(int))));
+
+// Broadcast written as `s - vf{}`: filling lanes one by one was seen miscompiled at -O3.
+inline vf splat(float s) { return s - vf{}; }
+
+inline vf vmin(vf a, vf b) { return a < b ? a : b; }
+inline vf vmax(vf a, vf b) { return a > b ? a : b; }
+inline vf vabs(vf a) { return a < 0 ? -a : a; }
+inline vf vsqrt(vf a) {
+  vf r;
+  for (int i = 0; i < kLanes; ++i) r[i] = __builtin_sqrtf(a[i]);  // vectorised (no errno: -fno-math-errno)
+  return r;
+}
+inline vf select(vi mask, vf a, vf b) { return mask ? a : b; }
+inline bool anyPositive(vf a) {
+  bool any = false;
+  for (int i = 0; i < kLanes; ++i) any |= a[i] > 0;
+  return any;
+}
+
+// sin and cos together: Cody-Waite reduction to [-pi/4, pi/4], then Cephes' minimax polynomials.
+inline void sincos(vf x, vf& s, vf& c) {
+  const vf t = x * 0.63661977236758134f;  // 2 / pi
+  const vi j = __builtin_convertvector(t + (t >= 0 ? splat(0.5f) : splat(-0.5f)), vi);
+  const vf fj = __builtin_convertvector(j, vf);
+  const vf y = ((x - fj * 1.5703125f) - fj * 4.837512969970703125e-4f) - fj * 7.54978995489188216e-8f;
+  const vf z = y * y;
+  const vf sp = y + y * z * (-1.6666654611e-1f + z * (8.3321608736e-3f + z * -1.9515295891e-4f));
+  const vf cp = 1.0f - 0.5f * z + z * z * (4.166664568298827e-2f + z * (-1.388731625493765e-3f + z * 2.443315711809948e-5f));
+  const vi q = j & 3;
+  const vi swap = (q & 1) != 0;
+  vf sv = swap ? cp : sp;
+  vf cv = swap ? sp : cp;
+  sv = (q == 2 || q == 3) ? -sv : sv;
+  cv = (q == 1 || q == 2) ? -cv : cv;
+  s = sv;
+  c = cv;
+}
+
+// Scalar twins, for the double-precision reference.
+inline double vmin(double a, double b) { return a < b ? a : b; }
+inline double vmax(double a, double b) { return a > b ? a : b; }
+inline double vabs(double a) { return std::abs(a); }
+inline double vsqrt(double a) { return std::sqrt(a); }
+inline void sincos(double x, double& s, double& c) {
+  s = std::sin(x);
+  c = std::cos(x);
+}
+inline bool anyPositive(double a) { return a > 0; }
+
+}  // namespace handover::simd
