@@ -10,3 +10,17 @@ target_include_directories(handover_controller PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(handover_controller
   PUBLIC Eigen3::Eigen urdfdom::urdfdom_model
   PRIVATE PkgConfig::TINYXML2)
+
+add_library(handover_mpc
+  common/yaml_reader.cc
+  mpc/collision_model.cc
+  mpc/cost_factory.cc
+  mpc/mpc_config.cc
+  mpc/mpc_goals.cc
+  mpc/mppi.cc
+  mpc/rollout_kinematics.cc
+)
+target_include_directories(handover_mpc PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(handover_mpc PUBLIC handover_controller yaml-cpp)
+# The rollout's lanes: -fno-math-errno lets sqrt vectorise; SIMD code is checked against the double reference.
+target_compile_options(handover_mpc PRIVATE -fno-math-errno)

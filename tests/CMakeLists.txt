@@ -17,3 +17,4 @@ handover_test(test_cli nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs
 target_compile_definitions(test_cli PRIVATE HANDOVER_CLI="$<TARGET_FILE:handover>")
 add_dependencies(test_cli handover)
 handover_test(test_scene_builder handover_sim)
+handover_test(test_mppi handover_mpc)

@@ -26,6 +26,19 @@ class KinematicChain {
   const std::array<std::string, kDof>& jointNames() const { return joint_names_; }
   const JointLimits& limits() const { return limits_; }
 
+  // Fixed offset from the previous frame to this frame's joint, then rotation about `axis` by q[joint]
+  // (joint -1: a fixed joint).
+  struct Frame {
+    std::string name;
+    Eigen::Matrix3d R_parent;
+    Eigen::Vector3d p_parent;
+    int joint = -1;
+    Eigen::Matrix3d axis_cross;  // [a]x, for Rodrigues' formula
+    Eigen::Matrix3d axis_outer;  // a a^T
+    Eigen::Vector3d axis;
+  };
+  const Frame& frame(int i) const { return frames_[i]; }
+
   // Pose of every frame in the base frame; `T_base_frames` is resized to numFrames().
   void forward(const Vec7& q, std::vector<Pose>& T_base_frames) const;
   Pose tipPose(const Vec7& q) const;
@@ -33,15 +46,6 @@ class KinematicChain {
   void tipPoseJacobian(const Vec7& q, Pose& T_base_tip, Mat6x7& J) const;
 
  private:
-  struct Frame {
-    std::string name;
-    Eigen::Matrix3d R_parent;  // fixed offset from the previous frame to this frame's joint
-    Eigen::Vector3d p_parent;
-    int joint = -1;            // index into q, or -1 for a fixed joint
-    Eigen::Matrix3d axis_cross;  // [a]x, for Rodrigues' formula
-    Eigen::Matrix3d axis_outer;  // a a^T
-    Eigen::Vector3d axis;
-  };
   KinematicChain() = default;
 
   std::vector<Frame> frames_;

@@ -1,0 +1,126 @@
+#include "controller/common/yaml_reader.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "controller/common/input_error.h"
+
+namespace handover {
+
+YamlReader::YamlReader(YAML::Node node, std::string source, std::string prefix)
+    : node_(std::move(node)), source_(std::move(source)), prefix_(std::move(prefix)),
+      used_(std::make_shared<std::set<std::string>>()) {
+  if (node_.IsNull()) node_ = YAML::Node(YAML::NodeType::Map);
+  if (!node_.IsMap()) throw InputError(source_, prefix_.empty() ? "(top level)" : prefix_, "expected a map of keys");
+}
+
+YamlReader YamlReader::fromFile(const std::string& path) {
+  try {
+    return YamlReader(YAML::LoadFile(path), path, "");
+  } catch (const YAML::BadFile&) {
+    throw InputError(path, "", "cannot open file");
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, "line " + std::to_string(e.mark.line + 1), "malformed YAML: " + e.msg);
+  }
+}
+
+YamlReader YamlReader::fromString(const std::string& text, const std::string& source) {
+  try {
+    return YamlReader(YAML::Load(text), source, "");
+  } catch (const YAML::Exception& e) {
+    throw InputError(source, "line " + std::to_string(e.mark.line + 1), "malformed YAML: " + e.msg);
+  }
+}
+
+void YamlReader::fail(const std::string& key, const std::string& reason) const {
+  throw InputError(source_, path(key), reason);
+}
+
+bool YamlReader::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+
+YAML::Node YamlReader::get(const std::string& key) const {
+  used_->insert(key);
+  return node_[key];
+}
+
+YamlReader YamlReader::child(const std::string& key) const {
+  YAML::Node n = get(key);
+  if (!n) fail(key, "missing section");
+  return YamlReader(n, source_, path(key));
+}
+
+void YamlReader::read(const std::string& key, double& value, double min, double max) const {
+  YAML::Node n = get(key);
+  if (!n) return;
+  double v = 0;
+  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v)) fail(key, "expected a finite number");
+  if (v < min || v > max) {
+    std::ostringstream ss;
+    ss << "value " << v << " outside [" << min << ", " << max << "]";
+    fail(key, ss.str());
+  }
+  value = v;
+}
+
+void YamlReader::read(const std::string& key, int& value, int min, int max) const {
+  YAML::Node n = get(key);
+  if (!n) return;
+  int v = 0;
+  if (!n.IsScalar() || !YAML::convert<int>::decode(n, v)) fail(key, "expected an integer");
+  if (v < min || v > max)
+    fail(key, "value " + std::to_string(v) + " outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  value = v;
+}
+
+void YamlReader::read(const std::string& key, bool& value) const {
+  YAML::Node n = get(key);
+  if (!n) return;
+  bool v = false;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) fail(key, "expected true or false");
+  value = v;
+}
+
+void YamlReader::read(const std::string& key, std::string& value) const {
+  YAML::Node n = get(key);
+  if (!n) return;
+  if (!n.IsScalar()) fail(key, "expected a string");
+  value = n.Scalar();
+}
+
+void YamlReader::read(const std::string& key, std::vector<double>& value, size_t min_size, double min, double max) const {
+  YAML::Node n = get(key);
+  if (!n) return;
+  if (!n.IsSequence() || n.size() < min_size) fail(key, "expected a list of at least " + std::to_string(min_size) + " numbers");
+  std::vector<double> out;
+  for (const YAML::Node& item : n) {
+    double v = 0;
+    if (!item.IsScalar() || !YAML::convert<double>::decode(item, v) || !std::isfinite(v) || v < min || v > max) {
+      std::ostringstream ss;
+      ss << "every item must be a number in [" << min << ", " << max << "]";
+      fail(key, ss.str());
+    }
+    out.push_back(v);
+  }
+  value = out;
+}
+
+void YamlReader::read(const std::string& key, Eigen::Vector3d& value) const {
+  std::vector<double> v;
+  read(key, v, 3, -1e9, 1e9);
+  if (!has(key)) return;
+  if (v.size() != 3) fail(key, "expected [x, y, z]");
+  value = Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+std::vector<std::string> YamlReader::keys() const {
+  std::vector<std::string> out;
+  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+void YamlReader::finish() const {
+  for (const std::string& k : keys())
+    if (!used_->count(k)) fail(k, "unknown key");
+}
+
+}  // namespace handover

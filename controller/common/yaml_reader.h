@@ -1,0 +1,49 @@
+#pragma once
+// Strict reading of YAML configuration into typed structs: every value is type- and range-checked, and
+// finish() rejects keys nobody read. Errors name the file, the key path and the reason.
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "controller/common/types.h"
+
+namespace handover {
+
+class YamlReader {
+ public:
+  static YamlReader fromFile(const std::string& path);
+  static YamlReader fromString(const std::string& text, const std::string& source);
+
+  bool has(const std::string& key) const;
+  // A nested map; its keys are checked by its own finish().
+  YamlReader child(const std::string& key) const;
+  // Each read leaves `value` untouched when the key is absent.
+  void read(const std::string& key, double& value, double min, double max) const;
+  void read(const std::string& key, int& value, int min, int max) const;
+  void read(const std::string& key, bool& value) const;
+  void read(const std::string& key, std::string& value) const;
+  void read(const std::string& key, std::vector<double>& value, size_t min_size, double min, double max) const;
+  void read(const std::string& key, Eigen::Vector3d& value) const;
+  // The raw node (marked as read), for structures the typed reads do not cover; null if absent.
+  YAML::Node raw(const std::string& key) const { return get(key); }
+  // Keys of this map, in file order.
+  std::vector<std::string> keys() const;
+  void finish() const;  // throws InputError for any key not read
+
+  const std::string& source() const { return source_; }
+  std::string path(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+  [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
+
+ private:
+  YamlReader(YAML::Node node, std::string source, std::string prefix);
+  YAML::Node get(const std::string& key) const;
+
+  YAML::Node node_;
+  std::string source_, prefix_;
+  std::shared_ptr<std::set<std::string>> used_;
+};
+
+}  // namespace handover

@@ -1,0 +1,36 @@
+#pragma once
+// Distances used by the collision terms, for SIMD lanes and for doubles alike.
+#include "controller/mpc/simd.h"
+
+namespace handover::geometry {
+
+template <typename V>
+V norm3(V x, V y, V z) {
+  return simd::vsqrt(x * x + y * y + z * z);
+}
+
+// Signed distance from a point to an axis-aligned box (negative inside).
+template <typename V, typename S>
+V boxDistance(const V p[3], const S c[3], const S h[3]) {
+  using simd::vabs;
+  using simd::vmax;
+  using simd::vmin;
+  const V qx = vabs(p[0] - c[0]) - h[0], qy = vabs(p[1] - c[1]) - h[1], qz = vabs(p[2] - c[2]) - h[2];
+  const V ox = vmax(qx, V{}), oy = vmax(qy, V{}), oz = vmax(qz, V{});
+  return norm3(ox, oy, oz) + vmin(vmax(qx, vmax(qy, qz)), V{});
+}
+
+// Distance from a point to the segment a-b.
+template <typename V, typename S>
+V segmentDistance(const V p[3], const S a[3], const S b[3]) {
+  using simd::vmax;
+  using simd::vmin;
+  const S ab[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const S len2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
+  const V ax = p[0] - a[0], ay = p[1] - a[1], az = p[2] - a[2];
+  V t = (ax * ab[0] + ay * ab[1] + az * ab[2]) * (len2 > S(0) ? S(1) / len2 : S(0));
+  t = vmin(vmax(t, V{}), V{} + S(1));
+  return norm3(ax - t * ab[0], ay - t * ab[1], az - t * ab[2]);
+}
+
+}  // namespace handover::geometry

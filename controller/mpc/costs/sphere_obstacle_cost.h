@@ -1,0 +1,70 @@
+#pragma once
+// Penetration of the robot's spheres into an obstacle, summed: weight * sum max(0, r_i - distance_i).
+// Signed distances are positive inside. Each link's bounding sphere is tested first: where no particle
+// of the block can touch the obstacle with that link, its spheres are skipped.
+#include "controller/mpc/cost_term.h"
+#include "controller/mpc/costs/geometry.h"
+
+namespace handover {
+
+struct ObstacleCostConfig {
+  double weight = 5000.0;  // the paper's constraint weight
+  double margin = 0.0;     // m added to every robot sphere
+};
+
+// Shape provides active(g) and distance(p, g): the signed distance from a point to its surface.
+template <typename Shape>
+class SphereObstacleCost final : public CostTermT<SphereObstacleCost<Shape>> {
+ public:
+  SphereObstacleCost(std::string name, const RolloutKinematics& kin, const ObstacleCostConfig& c, Shape shape = {})
+      : CostTermT<SphereObstacleCost<Shape>>(std::move(name)), kin_(kin), c_(c), shape_(shape) {}
+
+  template <typename V, typename S>
+  void eval(const StepKinematics<V>& k, const PreparedGoals<S>& g, V& cost) const {
+    if (!shape_.active(g)) return;
+    const S margin = static_cast<S>(c_.margin);
+    V sum = V{};
+    const CollisionModel& cm = kin_.collision();
+    for (size_t l = 0; l < cm.links.size(); ++l) {
+      const V d_bound = shape_.distance(k.bound[l], g);
+      if (!simd::anyPositive(kin_.boundRadius<S>(static_cast<int>(l)) + margin - d_bound)) continue;
+      for (int s = cm.links[l].first; s < cm.links[l].first + cm.links[l].count; ++s)
+        sum = sum + simd::vmax(kin_.radius<S>(s) + margin - shape_.distance(k.sphere[s], g), V{});
+    }
+    cost = cost + sum * static_cast<S>(c_.weight);
+  }
+
+ private:
+  const RolloutKinematics& kin_;
+  ObstacleCostConfig c_;
+  Shape shape_;
+};
+
+struct TableShape {
+  template <typename S>
+  bool active(const PreparedGoals<S>& g) const { return g.has_table; }
+  template <typename V, typename S>
+  V distance(const V p[3], const PreparedGoals<S>& g) const { return geometry::boxDistance(p, g.table_c, g.table_h); }
+};
+
+struct HandShape {
+  template <typename S>
+  bool active(const PreparedGoals<S>& g) const { return g.has_hand; }
+  template <typename V, typename S>
+  V distance(const V p[3], const PreparedGoals<S>& g) const {
+    return geometry::norm3(p[0] - g.hand_c[0], p[1] - g.hand_c[1], p[2] - g.hand_c[2]) - g.hand_r;
+  }
+};
+
+// The capsule from the camera to the hand centre: the robot must not come between them.
+struct OcclusionShape {
+  double radius = 0.05;  // m
+  template <typename S>
+  bool active(const PreparedGoals<S>& g) const { return g.has_camera && g.has_hand; }
+  template <typename V, typename S>
+  V distance(const V p[3], const PreparedGoals<S>& g) const {
+    return geometry::segmentDistance(p, g.camera, g.hand_c) - static_cast<S>(radius);
+  }
+};
+
+}  // namespace handover

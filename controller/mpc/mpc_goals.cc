@@ -1,0 +1,38 @@
+#include "controller/mpc/mpc_goals.h"
+
+#include <stdexcept>
+
+namespace handover {
+
+template <typename S>
+void PreparedGoals<S>::prepare(const MpcGoals& g) {
+  if (static_cast<int>(g.tcp_goals.size()) > kMaxGoals) throw std::invalid_argument("MpcGoals: more than 64 TCP goals");
+  num_tcp_goals = static_cast<int>(g.tcp_goals.size());
+  for (int i = 0; i < num_tcp_goals; ++i)
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) goal_R[i][r][c] = static_cast<S>(g.tcp_goals[i].linear()(r, c));
+      goal_p[i][r] = static_cast<S>(g.tcp_goals[i].translation()[r]);
+    }
+  has_q_goal = g.q_goal.has_value();
+  if (has_q_goal)
+    for (int j = 0; j < kDof; ++j) q_goal[j] = static_cast<S>((*g.q_goal)[j]);
+  has_hand = g.hand.has_value();
+  if (has_hand) {
+    for (int r = 0; r < 3; ++r) hand_c[r] = static_cast<S>(g.hand->centre[r]);
+    hand_r = static_cast<S>(g.hand->radius);
+  }
+  has_camera = g.camera.has_value();
+  if (has_camera)
+    for (int r = 0; r < 3; ++r) camera[r] = static_cast<S>((*g.camera)[r]);
+  has_table = g.table.has_value();
+  if (has_table)
+    for (int r = 0; r < 3; ++r) {
+      table_c[r] = static_cast<S>(g.table->centre[r]);
+      table_h[r] = static_cast<S>(g.table->half_extents[r]);
+    }
+}
+
+template struct PreparedGoals<float>;
+template struct PreparedGoals<double>;
+
+}  // namespace handover

@@ -1,0 +1,47 @@
+#pragma once
+// What the MPC is asked to do and to avoid. Any of it may change between MPC steps.
+#include <optional>
+#include <vector>
+
+#include "controller/common/types.h"
+
+namespace handover {
+
+struct SphereObstacle {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+};
+
+struct BoxObstacle {  // axis-aligned in the base frame
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();
+};
+
+struct MpcGoals {
+  std::vector<Pose> tcp_goals;            // TCP goal set in the base frame (one pose: a single goal)
+  std::optional<Vec7> q_goal;             // joint-space goal (Drop, going home)
+  std::optional<SphereObstacle> hand;     // the human hand
+  std::optional<Eigen::Vector3d> camera;  // camera origin: the occlusion capsule runs from it to the hand
+  std::optional<BoxObstacle> table;
+};
+
+// The goals flattened to fixed-size arrays of the rollout's scalar type, prepared once per iteration.
+template <typename S>
+struct PreparedGoals {
+  static constexpr int kMaxGoals = 64;
+  int num_tcp_goals = 0;
+  S goal_R[kMaxGoals][3][3];
+  S goal_p[kMaxGoals][3];
+  bool has_q_goal = false;
+  S q_goal[kDof];
+  bool has_hand = false;
+  S hand_c[3], hand_r = 0;
+  bool has_camera = false;
+  S camera[3];
+  bool has_table = false;
+  S table_c[3], table_h[3];
+
+  void prepare(const MpcGoals& g);
+};
+
+}  // namespace handover

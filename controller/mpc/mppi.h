@@ -1,0 +1,70 @@
+#pragma once
+// Sampling-based MPC (MPPI as in STORM) over joint accelerations, rolled out with the kinematic double
+// integrator v += a dt, q += v dt, particles in float SIMD lanes. It knows no cost by name: it sums the
+// terms it is given.
+//
+// Each iteration: particles = mean + fixed smooth noise (plus the mean itself, the previous best and
+// all-zero sequences), clamped to the acceleration limits; roll out; weights softmax(-cost / beta);
+// mean <- (1 - step) mean + step * sum w_i a_i. shift() moves the plan one step on (the last repeats).
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "controller/kinematics/kinematic_chain.h"
+#include "controller/mpc/cost_term.h"
+#include "controller/mpc/mpc_config.h"
+
+namespace handover {
+
+class Mppi {
+ public:
+  Mppi(const KinematicChain& chain, const CollisionModel& collision, const MppiConfig& config,
+       const YamlReader* costs = nullptr);
+
+  // One optimisation iteration from the state at the start of the plan.
+  void iterate(const Vec7& q, const Vec7& dq, const MpcGoals& goals);
+  // The plan's first acceleration (to apply for dt[0]).
+  Vec7 firstAction() const { return mean_[0]; }
+  // Advance the plan by one step: call after applying firstAction() for dt[0].
+  void shift();
+  // Back to a zero plan (new task).
+  void reset();
+
+  int horizon() const { return static_cast<int>(config_.dt.size()); }
+  int numBlocks() const { return blocks_; }
+  const std::vector<Vec7>& mean() const { return mean_; }
+  double bestCost() const { return best_cost_; }
+  const std::vector<double>& particleCosts() const { return costs_; }
+  const std::vector<std::unique_ptr<CostTerm>>& terms() const { return terms_; }
+  const MppiConfig& config() const { return config_; }
+
+  // The cost of particle `p`'s current action sequence recomputed in double precision, one term at a time
+  // (for checking the SIMD path); `per_term` receives each term's sum over the horizon.
+  double referenceCost(int p, const Vec7& q, const Vec7& dq, const MpcGoals& goals, std::vector<double>* per_term) const;
+  // Rolls out block `b` and adds each term's cost over the horizon to `per_term` (its size: terms()).
+  void rolloutBlock(int b, const Vec7& q, const Vec7& dq, std::vector<simd::vf>* per_term = nullptr);
+  double action(int p, int t, int j) const { return actions_[index(p / simd::kLanes, t, j)][p % simd::kLanes]; }
+
+ private:
+  size_t index(int block, int t, int j) const { return (static_cast<size_t>(block) * horizon() + t) * kDof + j; }
+  void sampleActions();
+  void drawNoise();
+
+  MppiConfig config_;
+  RolloutKinematics kin_;
+  std::vector<std::unique_ptr<CostTerm>> terms_;
+  Vec7 acc_limit_;
+  int blocks_;
+  std::vector<double> time_left_;
+  std::vector<simd::vf> noise_, actions_;  // [block][step][joint]
+  std::vector<Vec7> mean_, best_;
+  std::vector<double> costs_, weights_;
+  double best_cost_ = 0;
+  std::mt19937_64 rng_;
+  std::vector<float> pool_;  // [sequence][joint][step]
+  int pool_size_ = 0;
+  PreparedGoals<float> goals_f_;
+  StepKinematics<simd::vf> step_;
+};
+
+}  // namespace handover

@@ -1,0 +1,211 @@
+// The sampling-based MPC: SIMD rollout against the double reference, kinematics against the URDF chain,
+// determinism, config errors, and reaching a pose from home.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "controller/common/input_error.h"
+#include "controller/mpc/cost_factory.h"
+#include "controller/mpc/mppi.h"
+#include "controller/robot/panda_constants.h"
+
+namespace handover {
+namespace {
+
+const std::string kScenes = HANDOVER_TEST_SCENES_DIR;
+
+class MppiTest : public ::testing::Test {
+ protected:
+  KinematicChain chain_ = KinematicChain::fromUrdfFile(kScenes + "/panda/panda.urdf");
+  CollisionModel collision_ = CollisionModel::fromYamlFile(kScenes + "/panda/collision_spheres.yaml", chain_);
+
+  Vec7 randomQ(std::mt19937& rng) const {
+    Vec7 q;
+    for (int j = 0; j < kDof; ++j)
+      q[j] = std::uniform_real_distribution<double>(chain_.limits().q_min[j] * 0.9, chain_.limits().q_max[j] * 0.9)(rng);
+    return q;
+  }
+  static MpcGoals everything(const Pose& tcp_goal) {
+    MpcGoals g;
+    g.tcp_goals = {tcp_goal, tcp_goal * Eigen::Translation3d(0.05, 0, 0), tcp_goal * Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitZ())};
+    g.q_goal = pandaHome();
+    g.hand = SphereObstacle{tcp_goal.translation() + Eigen::Vector3d(0.1, 0.0, 0.0), 0.08};
+    g.camera = Eigen::Vector3d(0.1, -1.1, 0.9);
+    g.table = BoxObstacle{Eigen::Vector3d(0.35, 0, -0.025), Eigen::Vector3d(0.5, 0.6, 0.025)};
+    return g;
+  }
+};
+
+TEST_F(MppiTest, RolloutKinematicsMatchTheUrdfChain) {
+  RolloutKinematics kin(chain_, collision_);
+  auto lanes = std::make_unique<StepKinematics<simd::vf>>();
+  auto scalar = std::make_unique<StepKinematics<double>>();
+  std::mt19937 rng(5);
+  std::vector<Vec7> qs(simd::kLanes);
+  for (int l = 0; l < simd::kLanes; ++l) {
+    qs[l] = randomQ(rng);
+    for (int j = 0; j < kDof; ++j) lanes->q[j][l] = static_cast<float>(qs[l][j]);
+  }
+  kin.compute(*lanes);
+  double max_err_f = 0, max_err_d = 0;
+  std::vector<Pose> frames;
+  for (int l = 0; l < simd::kLanes; ++l) {
+    for (int j = 0; j < kDof; ++j) scalar->q[j] = qs[l][j];
+    kin.compute(*scalar);
+    Pose T;
+    Mat6x7 J;
+    chain_.tipPoseJacobian(qs[l], T, J);
+    chain_.forward(qs[l], frames);
+    for (int r = 0; r < 3; ++r) {
+      max_err_f = std::max(max_err_f, std::abs(lanes->tcp_p[r][l] - T.translation()[r]));
+      max_err_d = std::max(max_err_d, std::abs(scalar->tcp_p[r] - T.translation()[r]));
+      for (int c = 0; c < 3; ++c) {
+        max_err_f = std::max(max_err_f, std::abs(lanes->tcp_R[r][c][l] - T.linear()(r, c)));
+        max_err_d = std::max(max_err_d, std::abs(scalar->tcp_R[r][c] - T.linear()(r, c)));
+      }
+      for (int c = 0; c < kDof; ++c) max_err_d = std::max(max_err_d, std::abs(scalar->J[r][c] - J(r, c)) + std::abs(scalar->J[r + 3][c] - J(r + 3, c)));
+    }
+    for (const CollisionModel::Link& link : collision_.links)
+      for (int s = link.first; s < link.first + link.count; ++s) {
+        const Eigen::Vector3d c = frames[link.frame] * Eigen::Vector3d(collision_.spheres[s].head<3>());
+        for (int r = 0; r < 3; ++r) {
+          max_err_f = std::max(max_err_f, std::abs(lanes->sphere[s][r][l] - c[r]));
+          max_err_d = std::max(max_err_d, std::abs(scalar->sphere[s][r] - c[r]));
+        }
+      }
+  }
+  EXPECT_LT(max_err_d, 1e-12);
+  EXPECT_LT(max_err_f, 2e-5);  // float lanes, polynomial sin/cos
+}
+
+TEST_F(MppiTest, SimdCostsMatchTheDoubleReferenceTermByTerm) {
+  // Wild particles near obstacles and limits, so that every term has something to say.
+  MppiConfig config;
+  config.noise_std = 6.0;
+  config.acceleration_scale = 1.0;
+  Mppi mppi(chain_, collision_, config);
+  const Vec7 q = (Vec7() << 0.3, 0.2, -0.2, -2.6, 0.1, 2.9, 0.5).finished();
+  const Vec7 dq = (Vec7() << 0.8, -0.6, 0.5, 0.9, -1.0, 0.7, 1.2).finished();
+  Pose goal = chain_.tipPose(q);
+  goal.translation() += Eigen::Vector3d(0.03, 0.02, -0.02);
+  MpcGoals goals = everything(goal);
+  goals.hand->centre = goal.translation() + Eigen::Vector3d(0.0, 0.12, 0.0);
+  mppi.iterate(q, dq, goals);  // fills the particles' actions
+  ASSERT_EQ(mppi.terms().size(), costTermNames().size());
+  std::vector<double> nonzero(mppi.terms().size(), 0);
+  for (int b = 0; b < mppi.numBlocks(); ++b) {
+    std::vector<simd::vf> per_term(mppi.terms().size(), simd::vf{});
+    mppi.rolloutBlock(b, q, dq, &per_term);
+    for (int l = 0; l < simd::kLanes; ++l) {
+      const int p = b * simd::kLanes + l;
+      if (p >= config.particles) break;
+      std::vector<double> ref;
+      mppi.referenceCost(p, q, dq, goals, &ref);
+      for (size_t i = 0; i < ref.size(); ++i) {
+        EXPECT_NEAR(per_term[i][l], ref[i], 1e-3 * std::abs(ref[i]) + 0.05) << mppi.terms()[i]->name() << " particle " << p;
+        nonzero[i] += ref[i] > 0;
+      }
+    }
+  }
+  // Every term was exercised by some particle (joint_goal and pose_goal always are).
+  for (size_t i = 0; i < nonzero.size(); ++i) EXPECT_GT(nonzero[i], 0) << mppi.terms()[i]->name();
+}
+
+TEST_F(MppiTest, CollisionTermsAreZeroAtHomeAndPositiveInContact) {
+  Mppi mppi(chain_, collision_, MppiConfig{});
+  MpcGoals goals;
+  goals.table = BoxObstacle{Eigen::Vector3d(0.35, 0, -0.025), Eigen::Vector3d(0.5, 0.6, 0.025)};
+  const Pose tcp = chain_.tipPose(pandaHome());
+  std::vector<double> per;
+  mppi.iterate(pandaHome(), Vec7::Zero(), goals);
+  auto costOf = [&](const std::string& name) {
+    mppi.referenceCost(2, pandaHome(), Vec7::Zero(), goals, &per);  // a zero-acceleration particle
+    for (size_t i = 0; i < per.size(); ++i)
+      if (mppi.terms()[i]->name() == name) return per[i];
+    return -1.0;
+  };
+  EXPECT_EQ(costOf("table_collision"), 0.0);
+  EXPECT_EQ(costOf("self_collision"), 0.0);
+  EXPECT_EQ(costOf("joint_limits"), 0.0);
+  goals.hand = SphereObstacle{tcp.translation(), 0.05};
+  EXPECT_GT(costOf("hand_collision"), 1000.0);
+  goals.camera = tcp.translation() + Eigen::Vector3d(0, -1, 0);
+  goals.hand = SphereObstacle{tcp.translation() + Eigen::Vector3d(0, 0.6, 0), 0.05};  // the TCP is between them
+  EXPECT_GT(costOf("occlusion"), 100.0);
+}
+
+TEST_F(MppiTest, SameSeedSamePlanOtherSeedOtherPlan) {
+  Pose goal = chain_.tipPose(pandaHome());
+  goal.translation() += Eigen::Vector3d(0.1, 0.2, 0.0);
+  MpcGoals goals;
+  goals.tcp_goals = {goal};
+  auto run = [&](std::uint64_t seed) {
+    MppiConfig c;
+    c.seed = seed;
+    Mppi m(chain_, collision_, c);
+    for (int i = 0; i < 5; ++i) {
+      m.iterate(pandaHome(), Vec7::Zero(), goals);
+      m.shift();
+    }
+    return m.mean();
+  };
+  const auto a = run(3), b = run(3), c = run(4);
+  for (size_t t = 0; t < a.size(); ++t) EXPECT_EQ(a[t], b[t]);
+  EXPECT_NE(a[0], c[0]);
+}
+
+TEST_F(MppiTest, ReachesAStaticPoseFromHomeWithinOneCentimetreAndFiveDegrees) {
+  Mppi mppi(chain_, collision_, MppiConfig{});
+  Pose goal = chain_.tipPose(pandaHome());
+  goal.translation() += Eigen::Vector3d(0.25, 0.2, -0.15);
+  goal.linear() = goal.linear() * Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  MpcGoals goals;
+  goals.tcp_goals = {goal};
+  goals.table = BoxObstacle{Eigen::Vector3d(0.35, 0, -0.025), Eigen::Vector3d(0.5, 0.6, 0.025)};
+  Vec7 q = pandaHome(), dq = Vec7::Zero();
+  const double dt = mppi.config().dt[0];
+  double reached_at = -1;
+  const JointLimits& L = chain_.limits();
+  for (double t = 0; t < 5.0; t += dt) {
+    mppi.iterate(q, dq, goals);
+    dq += mppi.firstAction() * dt;
+    q += dq * dt;
+    mppi.shift();
+    ASSERT_TRUE((q.array() >= L.q_min.array()).all() && (q.array() <= L.q_max.array()).all()) << q.transpose();
+    ASSERT_TRUE((dq.cwiseAbs().array() <= L.dq_max.array()).all());
+    const Pose T = chain_.tipPose(q);
+    const double pos = (T.translation() - goal.translation()).norm();
+    const double rot = Eigen::AngleAxisd(T.linear().transpose() * goal.linear()).angle();
+    if (pos < 0.01 && rot < 5 * M_PI / 180) {
+      reached_at = t;
+      break;
+    }
+  }
+  std::printf("reached the pose after %.2f s\n", reached_at);
+  EXPECT_GT(reached_at, 0.0);
+}
+
+TEST_F(MppiTest, ConfigErrorsNameTheKey) {
+  RolloutKinematics kin(chain_, collision_);
+  auto expectError = [&](const std::string& yaml, const std::string& key) {
+    const YamlReader r = YamlReader::fromString(yaml, "mpc.yaml");
+    try {
+      makeCostTerms(&r, kin, chain_.limits());
+      FAIL() << yaml;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("mpc.yaml"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  expectError("{no_such_cost: {weight: 1}}", "no_such_cost: unknown key");
+  expectError("{pose_goal: {wieght: 1}}", "pose_goal.wieght: unknown key");
+  expectError("{stop: {weight: -3}}", "stop.weight");
+  expectError("{occlusion: {radius: abc}}", "occlusion.radius: expected a finite number");
+  MppiConfig c;
+  EXPECT_THROW(load(YamlReader::fromString("{particles: 0}", "mpc.yaml"), c), InputError);
+  EXPECT_THROW(load(YamlReader::fromString("{horizon: 3}", "mpc.yaml"), c), InputError);
+  EXPECT_THROW(CollisionModel::fromYamlFile(kScenes + "/panda/panda.urdf", chain_), InputError);
+}
+
+}  // namespace
+}  // namespace handover
