@@ -1,0 +1,79 @@
+// One full MPPI iteration (sample, roll out, every cost, update) at 500 particles x 30 steps; the
+// kinematics of one rollout step; each cost term on its own.
+#include <benchmark/benchmark.h>
+
+#include "controller/mpc/cost_factory.h"
+#include "controller/mpc/mppi.h"
+#include "controller/robot/panda_constants.h"
+#include "sim/scene_builder.h"
+
+namespace handover {
+namespace {
+
+struct Problem {
+  KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenesDir()));
+  CollisionModel collision = CollisionModel::fromYamlFile(scenesDir() + "/panda/collision_spheres.yaml", chain);
+  MpcGoals goals;
+  Problem() {
+    Pose goal = chain.tipPose(pandaHome());
+    goal.translation() += Eigen::Vector3d(0.25, 0.2, -0.15);
+    goals.tcp_goals = {goal};
+    goals.hand = SphereObstacle{goal.translation() + Eigen::Vector3d(0.1, 0, 0), 0.08};
+    goals.camera = Eigen::Vector3d(0.1, -1.1, 0.9);
+    goals.table = BoxObstacle{Eigen::Vector3d(0.35, 0, -0.025), Eigen::Vector3d(0.5, 0.6, 0.025)};
+  }
+};
+
+void BM_MppiIteration(benchmark::State& state) {
+  Problem p;
+  Mppi mppi(p.chain, p.collision, MppiConfig{});
+  const Vec7 q = pandaHome(), dq = Vec7::Zero();
+  for (auto _ : state) {
+    mppi.iterate(q, dq, p.goals);
+    benchmark::DoNotOptimize(mppi.firstAction());
+  }
+  // Per rollout state: the inverse rate of particle-steps, in seconds (shown with the time unit's prefix).
+  const double states = static_cast<double>(mppi.config().particles) * mppi.horizon();
+  state.counters["s_per_particle_step"] = benchmark::Counter(states * static_cast<double>(state.iterations()),
+                                                            benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_MppiIteration)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+void BM_RolloutStepKinematics(benchmark::State& state) {
+  Problem p;
+  RolloutKinematics kin(p.chain, p.collision);
+  auto k = std::make_unique<StepKinematics<simd::vf>>();
+  for (int j = 0; j < kDof; ++j) k->q[j] = simd::splat(static_cast<float>(pandaHome()[j]));
+  for (auto _ : state) {
+    kin.compute(*k);
+    benchmark::DoNotOptimize(k->tcp_p[0]);
+  }
+  state.SetLabel(std::to_string(simd::kLanes) + " particles per call");
+}
+BENCHMARK(BM_RolloutStepKinematics);
+
+void BM_CostTerm(benchmark::State& state) {
+  Problem p;
+  RolloutKinematics kin(p.chain, p.collision);
+  const auto terms = makeCostTerms(nullptr, kin, p.chain.limits());
+  const CostTerm& term = *terms.at(state.range(0));
+  auto k = std::make_unique<StepKinematics<simd::vf>>();
+  for (int j = 0; j < kDof; ++j) {
+    k->q[j] = simd::splat(static_cast<float>(pandaHome()[j]));
+    k->dq[j] = simd::splat(0.3f);
+  }
+  k->time_left = 0.5;
+  kin.compute(*k);
+  PreparedGoals<float> g;
+  g.prepare(p.goals);
+  for (auto _ : state) {
+    simd::vf cost{};
+    term.add(*k, g, cost);
+    benchmark::DoNotOptimize(cost);
+  }
+  state.SetLabel(term.name() + ", " + std::to_string(simd::kLanes) + " particles per call");
+}
+BENCHMARK(BM_CostTerm)->DenseRange(0, 10);
+
+}  // namespace
+}  // namespace handover
