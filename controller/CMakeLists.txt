@@ -13,7 +13,9 @@ target_link_libraries(handover_controller
 
 add_library(handover_mpc
   common/yaml_reader.cc
+  mpc/acceleration_integrator.cc
   mpc/collision_model.cc
+  mpc/mpc_controller.cc
   mpc/cost_factory.cc
   mpc/mpc_config.cc
   mpc/mpc_goals.cc

@@ -18,3 +18,4 @@ target_compile_definitions(test_cli PRIVATE HANDOVER_CLI="$<TARGET_FILE:handover
 add_dependencies(test_cli handover)
 handover_test(test_scene_builder handover_sim)
 handover_test(test_mppi handover_mpc)
+handover_test(test_mpc_closed_loop handover_mpc handover_sim)

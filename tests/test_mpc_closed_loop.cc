@@ -1,0 +1,77 @@
+// The MPC driving robots through the robot interface: the mock, and the MuJoCo Panda.
+#include <gtest/gtest.h>
+
+#include "controller/mpc/mpc_controller.h"
+#include "controller/robot/mock_robot.h"
+#include "sim/scene_builder.h"
+#include "sim/sim_robot.h"
+
+namespace handover {
+namespace {
+
+const std::string kScenes = HANDOVER_TEST_SCENES_DIR;
+
+class MpcClosedLoopTest : public ::testing::Test {
+ protected:
+  MpcClosedLoopTest() {
+    goal_ = chain_.tipPose(pandaHome());
+    goal_.translation() += Eigen::Vector3d(0.25, 0.2, -0.15);
+    goal_.linear() = goal_.linear() * Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    goals_.tcp_goals = {goal_};
+    goals_.table = BoxObstacle{Eigen::Vector3d(0.35, 0, -0.025), Eigen::Vector3d(0.5, 0.6, 0.025)};
+  }
+
+  // Runs until the TCP is within 1 cm and 5 degrees of the goal; returns the time taken, or -1.
+  // `tcp` gives the true TCP pose; `step` advances the world one period.
+  double reach(RobotHardware& robot, const std::function<Pose(const RobotState&)>& tcp, const std::function<void()>& step) {
+    Mppi mppi(chain_, collision_, MppiConfig{});
+    MpcController controller(mppi, chain_.limits(), robot.period());
+    RobotState s;
+    EXPECT_EQ(robot.read(s), ReturnType::kOk);
+    controller.reset(s);
+    const JointLimits& L = chain_.limits();
+    for (double t = 0; t < 5.0; t += robot.period()) {
+      robot.read(s);
+      EXPECT_TRUE((s.q.array() >= L.q_min.array()).all() && (s.q.array() <= L.q_max.array()).all());
+      EXPECT_TRUE((s.dq.cwiseAbs().array() <= L.dq_max.array() * 1.02).all());
+      const Pose T = tcp(s);
+      if ((T.translation() - goal_.translation()).norm() < 0.01 &&
+          Eigen::AngleAxisd(T.linear().transpose() * goal_.linear()).angle() < 5 * M_PI / 180)
+        return t;
+      const ReturnType r = robot.write(controller.update(goals_));
+      EXPECT_EQ(r, ReturnType::kOk) << robot.lastError();
+      if (r != ReturnType::kOk) return -1;
+      step();
+    }
+    return -1;
+  }
+
+  KinematicChain chain_ = KinematicChain::fromUrdfFile(kScenes + "/panda/panda.urdf");
+  CollisionModel collision_ = CollisionModel::fromYamlFile(kScenes + "/panda/collision_spheres.yaml", chain_);
+  Pose goal_;
+  MpcGoals goals_;
+};
+
+TEST_F(MpcClosedLoopTest, MockRobotReachesAPoseFromHomeWithinFiveSeconds) {
+  MockRobot robot(chain_, pandaHome());
+  robot.configure();
+  robot.activate();
+  const double t = reach(robot, [](const RobotState& s) { return s.O_T_EE; }, [] {});
+  std::printf("mock robot: reached after %.2f s\n", t);
+  EXPECT_GT(t, 0.0);
+}
+
+TEST_F(MpcClosedLoopTest, SimRobotReachesAPoseFromHomeWithinFiveSeconds) {
+  SceneConfig config;
+  config.scenes_dir = kScenes;
+  auto world = World::fromXml(buildSceneMjcf(config), "scene");
+  SimRobot robot(*world, chain_);
+  robot.configure();
+  robot.activate();
+  const double t = reach(robot, [&](const RobotState&) { return robot.tcpPoseTruth(); }, [&] { world->step(); });
+  std::printf("SimRobot: reached after %.2f s\n", t);
+  EXPECT_GT(t, 0.0);
+}
+
+}  // namespace
+}  // namespace handover
