@@ -1,7 +1,8 @@
-add_library(handover_cli_lib cli/cli_args.cc cli/image_io.cc cli/cmd_fk.cc cli/cmd_render.cc)
+add_library(handover_cli_lib cli/cli_args.cc cli/image_io.cc cli/video_writer.cc cli/cmd_fk.cc cli/cmd_render.cc
+  cli/cmd_reach.cc)
 target_include_directories(handover_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(handover_cli_lib PUBLIC handover_sim nlohmann_json::nlohmann_json
-  PRIVATE opencv_core opencv_imgcodecs)
+target_link_libraries(handover_cli_lib PUBLIC handover_sim handover_mpc nlohmann_json::nlohmann_json
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 
 add_executable(handover cli/main.cc)
 target_link_libraries(handover PRIVATE handover_cli_lib)

@@ -48,7 +48,12 @@ TEST(Cli, BadArgumentsExitWithCode2AndSayWhy) {
                         Case{"fk --q 0,0,0,-1,0,1,nan", "not a finite number"},
                         Case{"fk --q 0,0,0,0,0,1,0", "joint 4"}, Case{"fk --q 0,0,0,-1,0,1,0 --bogus 1", "unknown option"},
                         Case{"render", "missing required option '--out'"},
-                        Case{"render --out /tmp/x --width 0", "--width"}}) {
+                        Case{"render --out /tmp/x --width 0", "--width"},
+                        Case{"reach", "missing required option '--target'"},
+                        Case{"reach --target 0.5,0,0.3,1,0,0", "expected 7"},
+                        Case{"reach --target 2,0,0.3,1,0,0,0", "beyond the Panda's reach"},
+                        Case{"reach --target 0.5,0,0.3,0,0,0,0", "quaternion"},
+                        Case{"reach --target 0.5,0,0.3,0,1,0,0 --config /nonexistent.yaml", "/nonexistent.yaml"}}) {
     const Result r = run(c.args);
     EXPECT_EQ(r.code, 2) << c.args << "\n" << r.out;
     EXPECT_NE(r.out.find(c.says), std::string::npos) << c.args << "\n" << r.out;
@@ -75,6 +80,26 @@ TEST(Cli, RenderWritesColourDepthAndSegmentation) {
   EXPECT_LT(mm, 3000);
   EXPECT_TRUE(std::filesystem::exists(dir / "camera.json"));
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, ReachDrivesTheSimulatedPandaToThePoseAndRecordsAVideo) {
+  const std::filesystem::path video = std::filesystem::temp_directory_path() / "handover_cli_reach_test.mp4";
+  std::filesystem::remove(video);
+  // 0.25 m forward, 0.2 m left and 0.15 m down from home, turned 0.5 rad about the TCP's axis.
+  const Result r = run("reach --target 0.557,0.2,0.337,0,0.9689,0.2474,0 --record " + video.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["reached"].get<bool>());
+  EXPECT_LT(j["time_s"].get<double>(), 5.0);
+  EXPECT_LE(j["position_error_m"].get<double>(), 0.01);
+  EXPECT_LT(j["angle_error_deg"].get<double>(), 5.0);
+  ASSERT_TRUE(std::filesystem::exists(video));
+  EXPECT_GT(std::filesystem::file_size(video), 10000u);
+  std::filesystem::remove(video);
 }
 
 }  // namespace

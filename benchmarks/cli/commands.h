@@ -6,5 +6,6 @@ namespace handover::cli {
 
 int runFk(int argc, char** argv);      // handover fk --q q1,...,q7
 int runRender(int argc, char** argv);  // handover render --out DIR [--width W --height H]
+int runReach(int argc, char** argv);   // handover reach --target x,y,z,qw,qx,qy,qz [--record FILE.mp4]
 
 }  // namespace handover::cli

@@ -14,7 +14,10 @@ constexpr const char* kUsage =
     "commands:\n"
     "  fk     --q q1,q2,q3,q4,q5,q6,q7       poses of flange, hand and TCP in the base frame (JSON)\n"
     "  render --out DIR [--width W] [--height H] [--shadows 0|1]\n"
-    "                                        colour PNG, depth PNG (uint16 mm), segmentation of the default scene\n";
+    "                                        colour PNG, depth PNG (uint16 mm), segmentation of the default scene\n"
+    "  reach  --target x,y,z,qw,qx,qy,qz [--record FILE.mp4] [--timeout S] [--config mpc.yaml]\n"
+    "                                        MPC drives the simulated Panda from home to the TCP pose (JSON result;\n"
+    "                                        exit 1 if not reached before the timeout)\n";
 
 }  // namespace
 
@@ -28,6 +31,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "fk") return cli::runFk(argc, argv);
     if (command == "render") return cli::runRender(argc, argv);
+    if (command == "reach") return cli::runReach(argc, argv);
     std::cerr << "handover: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const cli::UsageError& e) {
