@@ -185,6 +185,23 @@ TEST_F(MppiTest, ReachesAStaticPoseFromHomeWithinOneCentimetreAndFiveDegrees) {
   EXPECT_GT(reached_at, 0.0);
 }
 
+TEST_F(MppiTest, ShippedConfigFileHoldsTheDefaults) {
+  const YamlReader file = YamlReader::fromFile(kScenes + "/config/mpc.yaml");
+  MppiConfig loaded;
+  loaded.particles = 1;
+  loaded.beta = 0;
+  load(file.child("mppi"), loaded);
+  const MppiConfig defaults;
+  EXPECT_EQ(loaded.particles, defaults.particles);
+  EXPECT_EQ(loaded.beta, defaults.beta);
+  ASSERT_EQ(loaded.dt.size(), defaults.dt.size());
+  for (size_t i = 0; i < loaded.dt.size(); ++i) EXPECT_NEAR(loaded.dt[i], defaults.dt[i], 1e-12);
+  RolloutKinematics kin(chain_, collision_);
+  const YamlReader costs = file.child("costs");
+  EXPECT_EQ(makeCostTerms(&costs, kin, chain_.limits()).size(), costTermNames().size());
+  file.finish();
+}
+
 TEST_F(MppiTest, ConfigErrorsNameTheKey) {
   RolloutKinematics kin(chain_, collision_);
   auto expectError = [&](const std::string& yaml, const std::string& key) {
