@@ -75,3 +75,40 @@ TEST_F(MpcClosedLoopTest, SimRobotReachesAPoseFromHomeWithinFiveSeconds) {
 
 }  // namespace
 }  // namespace handover
+
+namespace handover {
+namespace {
+
+TEST_F(MpcClosedLoopTest, AvoidsAHandSphereOnTheStraightPath) {
+  MockRobot robot(chain_, pandaHome());
+  robot.configure();
+  robot.activate();
+  const Eigen::Vector3d start = chain_.tipPose(pandaHome()).translation();
+  const Eigen::Vector3d mid = start + 0.4 * (goal_.translation() - start);  // on the segment, clear of the goal
+  goals_.hand = SphereObstacle{mid, 0.05};
+  Mppi mppi(chain_, collision_, MppiConfig{});
+  MpcController controller(mppi, chain_.limits(), robot.period());
+  RobotState s;
+  robot.read(s);
+  controller.reset(s);
+  RolloutKinematics kin(chain_, collision_);
+  auto k = std::make_unique<StepKinematics<double>>();
+  double min_clearance = 1e9, final_error = 1e9;
+  for (double t = 0; t < 6.0; t += robot.period()) {
+    robot.read(s);
+    for (int j = 0; j < kDof; ++j) k->q[j] = s.q[j];
+    kin.compute(*k);
+    for (int i = 0; i < kin.numSpheres(); ++i) {
+      const Eigen::Vector3d c(k->sphere[i][0], k->sphere[i][1], k->sphere[i][2]);
+      min_clearance = std::min(min_clearance, (c - mid).norm() - 0.05 - kin.radius<double>(i));
+    }
+    final_error = (s.O_T_EE.translation() - goal_.translation()).norm();
+    ASSERT_EQ(robot.write(controller.update(goals_)), ReturnType::kOk) << robot.lastError();
+  }
+  std::printf("hand on the path: min clearance %.3f m, final TCP error %.4f m\n", min_clearance, final_error);
+  EXPECT_GT(min_clearance, 0.0);
+  EXPECT_LT(final_error, 0.03);  // and it still gets near the goal (settling beside the hand is slow)
+}
+
+}  // namespace
+}  // namespace handover

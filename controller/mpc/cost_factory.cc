@@ -17,8 +17,9 @@ namespace {
 
 using Maker = std::function<std::unique_ptr<CostTerm>(const YamlReader&, const RolloutKinematics&, const JointLimits&)>;
 
-ObstacleCostConfig obstacleConfig(const YamlReader& r) {
+ObstacleCostConfig obstacleConfig(const YamlReader& r, double default_margin = 0.0) {
   ObstacleCostConfig c;
+  c.margin = default_margin;
   r.read("weight", c.weight, 0, 1e9);
   r.read("margin", c.margin, 0, 1);
   return c;
@@ -55,7 +56,8 @@ const std::vector<std::pair<std::string, Maker>>& registry() {
          return std::make_unique<SphereObstacleCost<TableShape>>("table_collision", kin, obstacleConfig(r));
        }},
       {"hand_collision", [](const YamlReader& r, const RolloutKinematics& kin, const JointLimits&) {
-         return std::make_unique<SphereObstacleCost<HandShape>>("hand_collision", kin, obstacleConfig(r));
+         // Keep a few centimetres from the human, not just out of contact.
+         return std::make_unique<SphereObstacleCost<HandShape>>("hand_collision", kin, obstacleConfig(r, 0.03));
        }},
       {"occlusion", [](const YamlReader& r, const RolloutKinematics& kin, const JointLimits&) {
          OcclusionShape shape;

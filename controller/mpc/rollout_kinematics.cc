@@ -5,7 +5,7 @@
 namespace handover {
 
 RolloutKinematics::RolloutKinematics(const KinematicChain& chain, const CollisionModel& collision)
-    : collision_(collision), tcp_frame_(chain.numFrames() - 1) {
+    : collision_(collision) {
   for (int i = 0; i < chain.numFrames(); ++i) {
     const KinematicChain::Frame& f = chain.frame(i);
     if (f.joint >= 0 && (f.axis - Eigen::Vector3d::UnitZ()).norm() > 1e-12)

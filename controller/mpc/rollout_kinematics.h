@@ -64,7 +64,6 @@ class RolloutKinematics {
   CollisionModel collision_;
   std::vector<Frame<float>> frames_f_;
   std::vector<Frame<double>> frames_d_;
-  int tcp_frame_;
 };
 
 }  // namespace handover

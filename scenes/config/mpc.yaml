@@ -22,7 +22,7 @@ costs:
   joint_goal: {weight: 100.0}
   goal_velocity: {weight: 50.0, radius: 0.15}
   table_collision: {weight: 5000.0, margin: 0.0}
-  hand_collision: {weight: 5000.0, margin: 0.0}
+  hand_collision: {weight: 5000.0, margin: 0.03}
   occlusion: {weight: 5000.0, margin: 0.0, radius: 0.05}
   self_collision: {weight: 5000.0}
   joint_limits: {weight: 5000.0, shrink: 0.05}
