@@ -3,6 +3,7 @@ add_library(handover_sim
   osmesa_context.cc
   panda_hardware.cc
   rgbd_camera.cc
+  scene_obstacles.cc
   scene_builder.cc
   sim_robot.cc
   urdf_to_mjcf.cc
@@ -11,5 +12,5 @@ add_library(handover_sim
 target_include_directories(handover_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(handover_sim PRIVATE HANDOVER_DEFAULT_SCENES_DIR="${HANDOVER_DEFAULT_SCENES_DIR}")
 target_link_libraries(handover_sim
-  PUBLIC handover_controller handover_perception mujoco::mujoco
+  PUBLIC handover_controller handover_perception handover_mpc mujoco::mujoco
   PRIVATE PkgConfig::TINYXML2 PkgConfig::OSMESA)

@@ -29,7 +29,7 @@ SimRobot::SimRobot(World& world, const KinematicChain& chain, const SimRobotConf
   hand_body_ = world.id(mjOBJ_BODY, panda::kHandBody);
   force_adr_ = m->sensor_adr[world.id(mjOBJ_SENSOR, panda::kForceSensor)];
   torque_adr_ = m->sensor_adr[world.id(mjOBJ_SENSOR, panda::kTorqueSensor)];
-  if (std::abs(config.gripper_width_initial - std::clamp(config.gripper_width_initial, 0.0, config.gripper.max_width)) > 0)
+  if (!(config.gripper_width_initial >= 0 && config.gripper_width_initial <= config.gripper.max_width))
     throw std::invalid_argument("SimRobot: initial gripper width outside [0, max_width]");
 
   mjData* d = world.data();

@@ -4,6 +4,7 @@
 #include "controller/mpc/mpc_controller.h"
 #include "controller/robot/mock_robot.h"
 #include "sim/scene_builder.h"
+#include "sim/scene_obstacles.h"
 #include "sim/sim_robot.h"
 
 namespace handover {
@@ -65,6 +66,10 @@ TEST_F(MpcClosedLoopTest, SimRobotReachesAPoseFromHomeWithinFiveSeconds) {
   SceneConfig config;
   config.scenes_dir = kScenes;
   auto world = World::fromXml(buildSceneMjcf(config), "scene");
+  // The obstacle the MPC sees is the scene's own table, and it is the one the tests use elsewhere.
+  const BoxObstacle table = boxObstacleFromGeom(*world, "table_top");
+  EXPECT_TRUE(table.centre.isApprox(goals_.table->centre) && table.half_extents.isApprox(goals_.table->half_extents));
+  goals_.table = table;
   SimRobot robot(*world, chain_);
   robot.configure();
   robot.activate();

@@ -3,6 +3,7 @@
 
 #include "controller/common/input_error.h"
 #include "sim/scene_builder.h"
+#include "sim/scene_obstacles.h"
 #include "sim/world.h"
 
 namespace handover {
@@ -70,6 +71,9 @@ TEST(SceneBuilder, BadInputNamesTheSourceAndTheReason) {
   expectError([] { lookAtXyAxes({0, 0, 1}, {0, 0, 0}); }, {"camera", "target"});
   auto world = World::fromXml(buildSceneMjcf(configWith("")), "scene");
   expectError([&] { world->id(mjOBJ_BODY, "no_such_body"); }, {"scene", "no_such_body", "not in the model"});
+  expectError([&] { boxObstacleFromGeom(*world, "floor"); }, {"geom 'floor'", "is not a box"});
+  const BoxObstacle table = boxObstacleFromGeom(*world, "table_top");
+  EXPECT_NEAR(table.centre.z() + table.half_extents.z(), 0.0, 1e-12);  // the table top is the plane z = 0
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "controller/mpc/mpc_controller.h"
 #include "sim/rgbd_camera.h"
 #include "sim/scene_builder.h"
+#include "sim/scene_obstacles.h"
 #include "sim/sim_robot.h"
 
 namespace handover::cli {
@@ -72,7 +73,7 @@ int runReach(int argc, char** argv) {
 
   MpcGoals goals;
   goals.tcp_goals = {target};
-  goals.table = BoxObstacle{Eigen::Vector3d(0.35, 0, -0.025), Eigen::Vector3d(0.5, 0.6, 0.025)};
+  goals.table = boxObstacleFromGeom(*world, "table_top");
   RobotState s;
   robot.read(s);
   controller.reset(s);

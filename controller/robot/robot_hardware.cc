@@ -54,7 +54,6 @@ void RobotHardware::hold() {
 
 ReturnType RobotHardware::finishWrite(bool accepted, bool motion_finished, const std::string& reason) {
   if (accepted && motion_finished && validator_.dq_d().cwiseAbs().maxCoeff() > kRestVelocity) {
-    accepted = false;
     hold();
     rejected_ = true;
     return fail("motion_finished set while the command is not at rest");
