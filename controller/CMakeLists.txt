@@ -1,5 +1,6 @@
 # Runs on a real robot too: no MuJoCo here.
 add_library(handover_controller
+  kinematics/inverse_kinematics.cc
   kinematics/kinematic_chain.cc
   kinematics/urdf_model.cc
   robot/command_validator.cc

@@ -1,4 +1,14 @@
 add_library(handover_sim
+  hand_model.cc
+  handover_events.cc
+  handover_mjcf.cc
+  handover_monitor.cc
+  handover_world.cc
+  human_body.cc
+  human_motion.cc
+  object_spec.cc
+  scenario.cc
+  scripted_human.cc
   mjcf_xml.cc
   osmesa_context.cc
   panda_hardware.cc

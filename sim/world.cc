@@ -35,6 +35,7 @@ void World::step() {
   mj_step1(m_, d_);
   for (auto& hook : hooks_) hook();
   mj_step2(m_, d_);
+  for (auto& observer : observers_) observer();
 }
 
 int World::id(mjtObj type, const std::string& name) const {

@@ -27,6 +27,8 @@ class World {
   // Hooks run every step after positions and velocities are computed and before actuation: the place
   // where robot firmware sets controls and applied forces for this step.
   void addControlHook(std::function<void()> hook) { hooks_.push_back(std::move(hook)); }
+  // Observers run after each step, when contacts and their forces are consistent (monitors, recorders).
+  void addObserver(std::function<void()> observer) { observers_.push_back(std::move(observer)); }
   void step();
   void forward() { mj_forward(m_, d_); }
 
@@ -38,7 +40,7 @@ class World {
   mjModel* m_;
   mjData* d_;
   std::string source_;
-  std::vector<std::function<void()>> hooks_;
+  std::vector<std::function<void()>> hooks_, observers_;
 };
 
 }  // namespace handover

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sys/wait.h>
@@ -80,6 +81,48 @@ TEST(Cli, RenderWritesColourDepthAndSegmentation) {
   EXPECT_LT(mm, 3000);
   EXPECT_TRUE(std::filesystem::exists(dir / "camera.json"));
   std::filesystem::remove_all(dir);
+}
+
+// With a scenario, the human holds the object at the handover pose: both are in the image.
+TEST(Cli, RenderScenarioShowsTheHumanHoldingTheObject) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "handover_cli_render_scenario";
+  std::filesystem::remove_all(dir);
+  const std::string scenario = std::string(HANDOVER_TEST_SCENES_DIR) + "/scenarios/location_cracker_box_center_side.yaml";
+  const Result r = run("render --scenario " + scenario + " --out " + dir.string() + " --width 320 --height 180 --shadows 0");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const cv::Mat ids = cv::imread((dir / "segmentation_ids.png").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(ids.type(), CV_16UC1);
+  std::ifstream in((dir / "camera.json").string());
+  const nlohmann::json camera = nlohmann::json::parse(in);
+  int object_pixels = 0, human_pixels = 0;
+  for (int v = 0; v < ids.rows; ++v)
+    for (int u = 0; u < ids.cols; ++u) {
+      const int id = ids.at<uint16_t>(v, u);
+      if (id == 0) continue;
+      const std::string name = camera["geom_names"][std::to_string(id - 1)].get<std::string>();
+      object_pixels += name.rfind("object_", 0) == 0;
+      human_pixels += name.rfind("human_", 0) == 0;
+    }
+  EXPECT_GT(object_pixels, 100);
+  EXPECT_GT(human_pixels, 100);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, MalformedScenarioExitsWithCode2NamingFileAndKey) {
+  const std::filesystem::path bad = std::filesystem::temp_directory_path() / "handover_bad_scenario.yaml";
+  std::ofstream(bad.string()) << "object: banana\nlocation: center\nwobble: 3\n";
+  Result r = run("render --scenario " + bad.string() + " --out /tmp/handover_never_written");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(bad.string() + ": wobble: unknown key"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists("/tmp/handover_never_written")) << "nothing half-written";
+  std::ofstream(bad.string()) << "object: banana\nholding: stem\nlocation: center\n";
+  r = run("render --scenario " + bad.string() + " --out /tmp/handover_never_written");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(": holding: object 'banana' has no holding way 'stem'"), std::string::npos) << r.out;
+  r = run("render --scenario /nonexistent/s.yaml --out /tmp/handover_never_written");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("/nonexistent/s.yaml: cannot open file"), std::string::npos) << r.out;
+  std::filesystem::remove(bad);
 }
 
 }  // namespace

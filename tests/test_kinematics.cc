@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "controller/common/input_error.h"
+#include "controller/kinematics/inverse_kinematics.h"
 #include "controller/kinematics/kinematic_chain.h"
 #include "controller/robot/panda_constants.h"
 #include "sim/scene_builder.h"
@@ -132,6 +133,34 @@ TEST(Kinematics, JacobianMatchesFiniteDifferences) {
     }
   }
   EXPECT_LT(max_err, 1e-6);
+}
+
+// IK from home reaches the TCP pose of random configurations (so reachable by construction) inside
+// the joint limits; a pose 2 m away is reported as not converged.
+TEST(InverseKinematics, ReachesRandomReachablePosesFromHome) {
+  const KinematicChain chain = KinematicChain::fromUrdfFile(kUrdf);
+  const JointLimits& L = chain.limits();
+  std::mt19937 rng(5);
+  int converged = 0, trials = 100;
+  for (int i = 0; i < trials; ++i) {
+    Vec7 q;
+    for (int j = 0; j < kDof; ++j)
+      q[j] = std::uniform_real_distribution<double>(0.3 * L.q_min[j] + 0.7 * pandaHome()[j], 0.3 * L.q_max[j] + 0.7 * pandaHome()[j])(rng);
+    const Pose target = chain.tipPose(q);
+    const IkResult r = solveIk(chain, target, pandaHome());
+    if (!r.converged) continue;
+    ++converged;
+    const Pose reached = chain.tipPose(r.q);
+    EXPECT_LT((reached.translation() - target.translation()).norm(), 1e-4);
+    EXPECT_LT(Eigen::AngleAxisd(reached.linear() * target.linear().transpose()).angle(), 1e-3);
+    EXPECT_TRUE((r.q.array() >= L.q_min.array()).all() && (r.q.array() <= L.q_max.array()).all());
+  }
+  EXPECT_GE(converged, 95) << "of " << trials;
+  Pose far = chain.tipPose(pandaHome());
+  far.translation() += Eigen::Vector3d(2, 0, 0);
+  const IkResult r = solveIk(chain, far, pandaHome());
+  EXPECT_FALSE(r.converged);
+  EXPECT_GT(r.position_error, 1.0);
 }
 
 TEST(Kinematics, JointLimitTableIsFrankas) {

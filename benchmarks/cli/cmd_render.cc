@@ -7,6 +7,7 @@
 #include "benchmarks/cli/commands.h"
 #include "benchmarks/cli/image_io.h"
 #include "controller/kinematics/kinematic_chain.h"
+#include "sim/handover_world.h"
 #include "sim/rgbd_camera.h"
 #include "sim/scene_builder.h"
 #include "sim/sim_robot.h"
@@ -33,17 +34,31 @@ nlohmann::json cameraJson(const RgbdFrame& f, const mjModel* m) {
 }  // namespace
 
 int runRender(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"out", "width", "height", "shadows"});
+  const Args args(argc, argv, 2, {"out", "width", "height", "shadows", "scenario", "view"});
   const std::filesystem::path out = args.text("out");
   SceneConfig config;
   config.camera.width = args.integer("width", 1280, 16, 4096);
   config.camera.height = args.integer("height", 720, 16, 4096);
   const bool shadows = args.integer("shadows", 1, 0, 1) == 1;
+  if (args.has("view")) {  // a different viewpoint: camera position and the point it looks at
+    const std::vector<double> v = args.numbers("view", 6);
+    config.camera.position = {v[0], v[1], v[2]};
+    config.camera.target = {v[3], v[4], v[5]};
+  }
 
-  auto world = World::fromXml(buildSceneMjcf(config), "default scene");
+  // With a scenario: the human holds the object at the handover pose; else the bare scene.
+  std::unique_ptr<HandoverWorld> handover;
+  std::unique_ptr<World> bare;
+  if (args.has("scenario")) {
+    handover = HandoverWorld::create(loadScenario(args.text("scenario"), scenesDir()), config);
+  } else {
+    bare = World::fromXml(buildSceneMjcf(config), "default scene");
+  }
+  World& world = handover ? handover->world() : *bare;
   const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenesDir()));
-  SimRobot robot(*world, chain);
-  RgbdCamera camera(*world, config.camera.name, config.camera.width, config.camera.height, {true, shadows});
+  SimRobot robot(world, chain);
+  if (handover) handover->human().placeAt(handover->human().motion().handoverPoseTime());
+  RgbdCamera camera(world, config.camera.name, config.camera.width, config.camera.height, {true, shadows});
   RgbdFrame frame;
   if (!camera.capture(frame)) throw std::runtime_error("rendering failed");
 
@@ -54,7 +69,7 @@ int runRender(int argc, char** argv) {
   writeDepthPng(frame, (out / "depth.png").string());
   writeSegmentationPng(frame, (out / "segmentation.png").string());
   writeSegmentationIdsPng(frame, (out / "segmentation_ids.png").string());
-  std::ofstream((out / "camera.json").string()) << cameraJson(frame, world->model()).dump(2) << "\n";
+  std::ofstream((out / "camera.json").string()) << cameraJson(frame, world.model()).dump(2) << "\n";
   std::cout << "rendered " << frame.intrinsics.width << "x" << frame.intrinsics.height << " to " << out.string()
             << " (color.png, depth.png, segmentation.png, segmentation_ids.png, camera.json)\n";
   return 0;

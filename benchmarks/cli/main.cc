@@ -13,8 +13,9 @@ constexpr const char* kUsage =
     "usage: handover <command> [options]\n"
     "commands:\n"
     "  fk     --q q1,q2,q3,q4,q5,q6,q7       poses of flange, hand and TCP in the base frame (JSON)\n"
-    "  render --out DIR [--width W] [--height H] [--shadows 0|1]\n"
-    "                                        colour PNG, depth PNG (uint16 mm), segmentation of the default scene\n"
+    "  render --out DIR [--scenario FILE] [--view x,y,z,tx,ty,tz] [--width W] [--height H] [--shadows 0|1]\n"
+    "                                        colour PNG, depth PNG (uint16 mm), segmentation of the scene; with a\n"
+    "                                        scenario, the human holds its object at the handover pose\n"
     "  reach  --target x,y,z,qw,qx,qy,qz [--record FILE.mp4] [--timeout S] [--config mpc.yaml]\n"
     "                                        MPC drives the simulated Panda from home to the TCP pose (JSON result;\n"
     "                                        exit 1 if not reached before the timeout)\n";

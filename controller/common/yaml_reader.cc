@@ -112,6 +112,19 @@ void YamlReader::read(const std::string& key, Eigen::Vector3d& value) const {
   value = Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
+std::vector<YamlReader> YamlReader::list(const std::string& key) const {
+  YAML::Node n = get(key);
+  std::vector<YamlReader> out;
+  if (!n) return out;
+  if (!n.IsSequence()) fail(key, "expected a list");
+  for (size_t i = 0; i < n.size(); ++i) {
+    const std::string item = path(key) + "[" + std::to_string(i) + "]";
+    if (!n[i].IsMap()) throw InputError(source_, item, "expected a map of keys");
+    out.push_back(YamlReader(n[i], source_, item));
+  }
+  return out;
+}
+
 std::vector<std::string> YamlReader::keys() const {
   std::vector<std::string> out;
   for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());

@@ -29,6 +29,9 @@ class YamlReader {
   void read(const std::string& key, Eigen::Vector3d& value) const;
   // The raw node (marked as read), for structures the typed reads do not cover; null if absent.
   YAML::Node raw(const std::string& key) const { return get(key); }
+  // A list of maps (e.g. an object's parts): one reader per item, named key[i] in errors.
+  // Fails if the key is present but not a list of maps; empty if absent.
+  std::vector<YamlReader> list(const std::string& key) const;
   // Keys of this map, in file order.
   std::vector<std::string> keys() const;
   void finish() const;  // throws InputError for any key not read

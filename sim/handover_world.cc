@@ -1,0 +1,36 @@
+#include "sim/handover_world.h"
+
+#include "sim/handover_mjcf.h"
+#include "sim/human_names.h"
+
+namespace handover {
+
+std::unique_ptr<HandoverWorld> HandoverWorld::create(const Scenario& scenario, const SceneConfig& scene) {
+  std::unique_ptr<HandoverWorld> w(new HandoverWorld());
+  w->scenario_ = scenario;
+  const Scenario& s = w->scenario_;
+  // Start where the script starts (t = 0), so the weld's relative pose is exactly the holding way's.
+  const HumanMotion initial(s);
+  const Pose T_world_palm = initial.T_world_palm(0.0);
+  SceneConfig config = scene;
+  config.extra_mjcf.push_back(objectMjcf(s.object, T_world_palm * s.holdingWay().T_object_palm().inverse()));
+  config.extra_mjcf.push_back(humanHandMjcf(s.hand, s.holdingWay().grip, T_world_palm));
+  config.extra_mjcf.push_back(gripWeldMjcf());
+  w->world_ = World::fromXml(buildSceneMjcf(config), s.source);
+  w->object_body_ = w->world_->id(mjOBJ_BODY, human::kObjectBody);
+  w->monitor_ = std::make_unique<HandoverMonitor>(*w->world_);
+  w->human_ = std::make_unique<ScriptedHuman>(*w->world_, s, *w->monitor_);
+  return w;
+}
+
+Pose HandoverWorld::objectPose() const {
+  const mjData* d = world_->data();
+  Pose T = Pose::Identity();
+  const mjtNum* p = d->xpos + 3 * object_body_;
+  const mjtNum* q = d->xquat + 4 * object_body_;
+  T.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  T.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  return T;
+}
+
+}  // namespace handover
