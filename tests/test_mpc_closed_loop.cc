@@ -103,6 +103,7 @@ TEST_F(MpcClosedLoopTest, AvoidsAHandSphereOnTheStraightPath) {
     robot.read(s);
     for (int j = 0; j < kDof; ++j) k->q[j] = s.q[j];
     kin.compute(*k);
+    for (size_t l = 0; l < collision_.links.size(); ++l) kin.needSpheres(*k, static_cast<int>(l));
     for (int i = 0; i < kin.numSpheres(); ++i) {
       const Eigen::Vector3d c(k->sphere[i][0], k->sphere[i][1], k->sphere[i][2]);
       min_clearance = std::min(min_clearance, (c - mid).norm() - 0.05 - kin.radius<double>(i));

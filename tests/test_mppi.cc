@@ -47,11 +47,13 @@ TEST_F(MppiTest, RolloutKinematicsMatchTheUrdfChain) {
     for (int j = 0; j < kDof; ++j) lanes->q[j][l] = static_cast<float>(qs[l][j]);
   }
   kin.compute(*lanes);
+  for (size_t l = 0; l < collision_.links.size(); ++l) kin.needSpheres(*lanes, static_cast<int>(l));
   double max_err_f = 0, max_err_d = 0;
   std::vector<Pose> frames;
   for (int l = 0; l < simd::kLanes; ++l) {
     for (int j = 0; j < kDof; ++j) scalar->q[j] = qs[l][j];
     kin.compute(*scalar);
+    for (size_t i = 0; i < collision_.links.size(); ++i) kin.needSpheres(*scalar, static_cast<int>(i));
     Pose T;
     Mat6x7 J;
     chain_.tipPoseJacobian(qs[l], T, J);

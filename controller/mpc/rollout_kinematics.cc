@@ -1,21 +1,36 @@
 #include "controller/mpc/rollout_kinematics.h"
 
+#include <iterator>
 #include <stdexcept>
 
 namespace handover {
+namespace {
+
+// URDF rpy of +-pi/2 leaves ~1e-17 where the rotation has zeros: classify with a tolerance.
+bool near(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) { return (a - b).cwiseAbs().maxCoeff() < 1e-12; }
+
+}  // namespace
 
 RolloutKinematics::RolloutKinematics(const KinematicChain& chain, const CollisionModel& collision)
     : collision_(collision) {
+  for (size_t s = 0; s < collision.spheres.size(); ++s) radii_d_[s] = collision.spheres[s][3];
+  for (size_t l = 0; l < collision.links.size(); ++l) radii_d_[CollisionModel::kMaxSpheres + l] = collision.links[l].bound_radius;
+  for (size_t i = 0; i < std::size(radii_d_); ++i) radii_f_[i] = static_cast<float>(radii_d_[i]);
+  const Eigen::Matrix3d x_plus = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   for (int i = 0; i < chain.numFrames(); ++i) {
     const KinematicChain::Frame& f = chain.frame(i);
     if (f.joint >= 0 && (f.axis - Eigen::Vector3d::UnitZ()).norm() > 1e-12)
       throw std::invalid_argument("RolloutKinematics: joint of frame '" + f.name + "' does not turn about local z");
     Frame<double> d{};
+    d.rotation = near(f.R_parent, Eigen::Matrix3d::Identity()) ? Rotation::kIdentity
+                 : near(f.R_parent, x_plus)                    ? Rotation::kXPlus90
+                 : near(f.R_parent, x_plus.transpose())        ? Rotation::kXMinus90
+                                                               : Rotation::kGeneral;
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) d.R[r][c] = f.R_parent(r, c);
       d.p[r] = f.p_parent[r];
+      d.p_nonzero[r] = f.p_parent[r] != 0;
     }
-    d.identity_R = f.R_parent.isIdentity(1e-15);
     d.joint = f.joint;
     d.collision_link = -1;
     for (size_t l = 0; l < collision.links.size(); ++l)
@@ -25,8 +40,9 @@ RolloutKinematics::RolloutKinematics(const KinematicChain& chain, const Collisio
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) fl.R[r][c] = static_cast<float>(d.R[r][c]);
       fl.p[r] = static_cast<float>(d.p[r]);
+      fl.p_nonzero[r] = d.p_nonzero[r];
     }
-    fl.identity_R = d.identity_R;
+    fl.rotation = d.rotation;
     fl.joint = d.joint;
     fl.collision_link = d.collision_link;
     frames_f_.push_back(fl);
@@ -45,33 +61,45 @@ const std::vector<RolloutKinematics::Frame<double>>& RolloutKinematics::frames<d
 template <typename V>
 void RolloutKinematics::compute(StepKinematics<V>& k) const {
   using S = typename Scalar<V>::type;
-  using simd::sincos;
+  V sn[kDof], cs[kDof];  // all joints first: independent polynomials overlap in the pipeline
+  for (int j = 0; j < kDof; ++j) simd::sincos(k.q[j], sn[j], cs[j]);
   V R[3][3] = {{V{} + S(1), V{}, V{}}, {V{}, V{} + S(1), V{}}, {V{}, V{}, V{} + S(1)}};
   V p[3] = {V{}, V{}, V{}};
   V axis[kDof][3], origin[kDof][3];
-  const auto& frames = this->frames<S>();
-  for (size_t i = 0; i < frames.size(); ++i) {
-    const Frame<S>& f = frames[i];
-    for (int r = 0; r < 3; ++r) p[r] = p[r] + R[r][0] * f.p[0] + R[r][1] * f.p[1] + R[r][2] * f.p[2];
-    if (!f.identity_R) {
-      V n[3][3];
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) {
-          V acc = V{};
-          for (int m = 0; m < 3; ++m)
-            if (f.R[m][c] != S(0)) acc = acc + R[r][m] * f.R[m][c];
-          n[r][c] = acc;
+  for (const Frame<S>& f : frames<S>()) {
+    for (int a = 0; a < 3; ++a)
+      if (f.p_nonzero[a])
+        for (int r = 0; r < 3; ++r) p[r] = p[r] + R[r][a] * f.p[a];
+    switch (f.rotation) {
+      case Rotation::kIdentity:
+        break;
+      case Rotation::kXPlus90:  // columns (x, z, -y)
+        for (int r = 0; r < 3; ++r) {
+          const V y = R[r][1];
+          R[r][1] = R[r][2];
+          R[r][2] = -y;
         }
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) R[r][c] = n[r][c];
+        break;
+      case Rotation::kXMinus90:  // columns (x, -z, y)
+        for (int r = 0; r < 3; ++r) {
+          const V y = R[r][1];
+          R[r][1] = -R[r][2];
+          R[r][2] = y;
+        }
+        break;
+      case Rotation::kGeneral:
+        for (int r = 0; r < 3; ++r) {
+          const V x = R[r][0], y = R[r][1], z = R[r][2];
+          for (int c = 0; c < 3; ++c) R[r][c] = x * f.R[0][c] + y * f.R[1][c] + z * f.R[2][c];
+        }
+        break;
     }
     if (f.joint >= 0) {
       for (int r = 0; r < 3; ++r) {
         axis[f.joint][r] = R[r][2];
         origin[f.joint][r] = p[r];
       }
-      V s, c;
-      sincos(k.q[f.joint], s, c);
+      const V s = sn[f.joint], c = cs[f.joint];
       for (int r = 0; r < 3; ++r) {
         const V x = R[r][0], y = R[r][1];
         R[r][0] = c * x + s * y;
@@ -79,16 +107,17 @@ void RolloutKinematics::compute(StepKinematics<V>& k) const {
       }
     }
     if (f.collision_link >= 0) {
-      const CollisionModel::Link& link = collision_.links[f.collision_link];
-      for (int sph = link.first; sph < link.first + link.count; ++sph) {
-        const Eigen::Vector4d& local = collision_.spheres[sph];
-        const S lx = S(local[0]), ly = S(local[1]), lz = S(local[2]);
-        for (int r = 0; r < 3; ++r) k.sphere[sph][r] = p[r] + R[r][0] * lx + R[r][1] * ly + R[r][2] * lz;
+      const int l = f.collision_link;
+      const Eigen::Vector3d& b = collision_.links[l].bound_centre;
+      const S bx = S(b[0]), by = S(b[1]), bz = S(b[2]);
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) k.link_R[l][r][c] = R[r][c];
+        k.link_p[l][r] = p[r];
+        k.bound[l][r] = p[r] + R[r][0] * bx + R[r][1] * by + R[r][2] * bz;
       }
-      const S bx = S(link.bound_centre[0]), by = S(link.bound_centre[1]), bz = S(link.bound_centre[2]);
-      for (int r = 0; r < 3; ++r) k.bound[f.collision_link][r] = p[r] + R[r][0] * bx + R[r][1] * by + R[r][2] * bz;
     }
   }
+  k.spheres_ready = 0;
   for (int r = 0; r < 3; ++r) {
     k.tcp_p[r] = p[r];
     for (int c = 0; c < 3; ++c) k.tcp_R[r][c] = R[r][c];
@@ -105,7 +134,23 @@ void RolloutKinematics::compute(StepKinematics<V>& k) const {
   }
 }
 
+template <typename V>
+void RolloutKinematics::computeSpheres(const StepKinematics<V>& k, int l) const {
+  using S = typename Scalar<V>::type;
+  const CollisionModel::Link& link = collision_.links[l];
+  const V(&R)[3][3] = k.link_R[l];
+  const V* p = k.link_p[l];
+  for (int s = link.first; s < link.first + link.count; ++s) {
+    const Eigen::Vector4d& local = collision_.spheres[s];
+    const S x = S(local[0]), y = S(local[1]), z = S(local[2]);
+    for (int r = 0; r < 3; ++r) k.sphere[s][r] = p[r] + R[r][0] * x + R[r][1] * y + R[r][2] * z;
+  }
+  k.spheres_ready |= 1u << l;
+}
+
 template void RolloutKinematics::compute<simd::vf>(StepKinematics<simd::vf>&) const;
 template void RolloutKinematics::compute<double>(StepKinematics<double>&) const;
+template void RolloutKinematics::computeSpheres<simd::vf>(const StepKinematics<simd::vf>&, int) const;
+template void RolloutKinematics::computeSpheres<double>(const StepKinematics<double>&, int) const;
 
 }  // namespace handover

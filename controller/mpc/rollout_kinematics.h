@@ -1,8 +1,11 @@
 #pragma once
-// Kinematics of one rollout step for a block of particles: joint state, every collision sphere's centre,
-// each link's bounding sphere, the TCP pose and the TCP Jacobian. Computed once per step and read by every
-// cost term. V is simd::vf (one particle per lane) or double (the scalar reference).
+// Kinematics of one rollout step for a block of particles: joint state, each collision link's frame and
+// bounding sphere, the TCP pose and the TCP Jacobian. Computed once per step and read by every cost term;
+// sphere centres are computed per link on request. V is simd::vf (one particle per lane) or double (the
+// scalar reference).
 #include <array>
+#include <cstdint>
+#include <type_traits>
 
 #include "controller/mpc/collision_model.h"
 #include "controller/mpc/simd.h"
@@ -26,8 +29,13 @@ struct StepKinematics {
   V tcp_p[3];
   V tcp_R[3][3];
   V J[6][kDof];  // rows: linear, angular
-  V sphere[CollisionModel::kMaxSpheres][3];
-  V bound[CollisionModel::kMaxLinks][3];
+  V link_R[CollisionModel::kMaxLinks][3][3], link_p[CollisionModel::kMaxLinks][3];  // collision links' frames
+  V bound[CollisionModel::kMaxLinks][3];                                            // their bounding spheres' centres
+  // Sphere centres, filled link by link by RolloutKinematics::needSpheres(): most steps cull most links
+  // against every obstacle by their bounding spheres, so most centres are never needed. Per-step scratch
+  // (each worker owns its StepKinematics), hence mutable behind the terms' const view.
+  mutable V sphere[CollisionModel::kMaxSpheres][3];
+  mutable std::uint32_t spheres_ready = 0;  // bit per link
   double dt = 0;         // this step's duration
   double time_left = 0;  // from the end of this step to the end of the horizon
   int step = 0;
@@ -38,32 +46,50 @@ class RolloutKinematics {
   // Every revolute joint must turn about its local z axis (true of the Panda URDF).
   RolloutKinematics(const KinematicChain& chain, const CollisionModel& collision);
 
-  // Fills everything in `k` from k.q.
+  // Fills `k` from k.q (sphere centres: on request).
   template <typename V>
   void compute(StepKinematics<V>& k) const;
+  // Makes k.sphere[first .. first + count) of collision link `link` valid for this step.
+  template <typename V>
+  void needSpheres(const StepKinematics<V>& k, int link) const {
+    if (!(k.spheres_ready & (1u << link))) computeSpheres(k, link);
+  }
 
   const CollisionModel& collision() const { return collision_; }
   int numSpheres() const { return static_cast<int>(collision_.spheres.size()); }
   template <typename S>
-  S radius(int sphere) const { return static_cast<S>(collision_.spheres[sphere][3]); }
+  S radius(int sphere) const { return radii<S>()[sphere]; }
   template <typename S>
-  S boundRadius(int link) const { return static_cast<S>(collision_.links[link].bound_radius); }
+  S boundRadius(int link) const { return radii<S>()[CollisionModel::kMaxSpheres + link]; }
 
  private:
+  // The fixed rotations of the Panda's joints are turns of +-90 degrees about x: column swaps, no flops.
+  enum class Rotation { kIdentity, kXPlus90, kXMinus90, kGeneral };
   template <typename S>
   struct Frame {
     S R[3][3];
     S p[3];
-    bool identity_R;
+    bool p_nonzero[3];
+    Rotation rotation;
     int joint;           // -1: fixed
     int collision_link;  // -1: none
   };
   template <typename S>
   const std::vector<Frame<S>>& frames() const;
+  // Sphere radii, then bounding radii, converted once (not per use in the inner loops).
+  template <typename S>
+  const S* radii() const {
+    if constexpr (std::is_same_v<S, float>) return radii_f_;
+    else return radii_d_;
+  }
+  template <typename V>
+  void computeSpheres(const StepKinematics<V>& k, int link) const;
 
   CollisionModel collision_;
   std::vector<Frame<float>> frames_f_;
   std::vector<Frame<double>> frames_d_;
+  float radii_f_[CollisionModel::kMaxSpheres + CollisionModel::kMaxLinks] = {};
+  double radii_d_[CollisionModel::kMaxSpheres + CollisionModel::kMaxLinks] = {};
 };
 
 }  // namespace handover

@@ -4,6 +4,10 @@
 // rounding. The same cost code also runs on `double` (the scalar reference), so every helper has both.
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
 namespace handover::simd {
 
 #if defined(__AVX512F__)
@@ -16,6 +20,8 @@ constexpr int kLanes = 4;
 
 typedef float vf __attribute__((vector_size(kLanes * sizeof(float))));
 typedef int vi __attribute__((vector_size(kLanes * sizeof(int))));
+// For writing single lanes of vf arrays through a pointer (GCC lets may_alias types alias anything).
+typedef float lane_float __attribute__((may_alias));
 
 // Broadcast written as `s - vf{}`: filling lanes one by one was seen miscompiled at -O3.
 inline vf splat(float s) { return s - vf{}; }
@@ -23,16 +29,42 @@ inline vf splat(float s) { return s - vf{}; }
 inline vf vmin(vf a, vf b) { return a < b ? a : b; }
 inline vf vmax(vf a, vf b) { return a > b ? a : b; }
 inline vf vabs(vf a) { return a < 0 ? -a : a; }
+// The hardware's own square root and lane test at the lane width: GCC splits a plain lane loop into
+// half-width instructions and tests lanes one by one, which cost more than the arithmetic they guard.
 inline vf vsqrt(vf a) {
+#if defined(__AVX512F__)
+  return _mm512_mask_sqrt_ps(a, 0xFFFF, a);  // _mm512_sqrt_ps trips GCC 12 -Wuninitialized
+#elif defined(__AVX2__)
+  return _mm256_sqrt_ps(a);
+#elif defined(__SSE2__)
+  return _mm_sqrt_ps(a);
+#else
   vf r;
-  for (int i = 0; i < kLanes; ++i) r[i] = __builtin_sqrtf(a[i]);  // vectorised (no errno: -fno-math-errno)
+  for (int i = 0; i < kLanes; ++i) r[i] = __builtin_sqrtf(a[i]);
   return r;
+#endif
 }
 inline vf select(vi mask, vf a, vf b) { return mask ? a : b; }
+// True if any lane is > 0 (NaN lanes are not).
 inline bool anyPositive(vf a) {
+#if defined(__AVX512F__)
+  return _mm512_cmp_ps_mask(a, _mm512_setzero_ps(), _CMP_GT_OQ) != 0;
+#elif defined(__AVX2__)
+  return _mm256_movemask_ps(_mm256_cmp_ps(a, _mm256_setzero_ps(), _CMP_GT_OQ)) != 0;
+#elif defined(__SSE2__)
+  return _mm_movemask_ps(_mm_cmpgt_ps(a, _mm_setzero_ps())) != 0;
+#else
   bool any = false;
   for (int i = 0; i < kLanes; ++i) any |= a[i] > 0;
   return any;
+#endif
+}
+
+// Sum over lanes, in double (a fixed order: the result does not depend on anything but the lanes).
+inline double sum(vf a) {
+  double s = 0;
+  for (int i = 0; i < kLanes; ++i) s += a[i];
+  return s;
 }
 
 // sin and cos together: Cody-Waite reduction to [-pi/4, pi/4], then Cephes' minimax polynomials.

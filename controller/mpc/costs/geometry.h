@@ -20,9 +20,19 @@ V boxDistance(const V p[3], const S c[3], const S h[3]) {
   return norm3(ox, oy, oz) + vmin(vmax(qx, vmax(qy, qz)), V{});
 }
 
-// Distance from a point to the segment a-b.
+// Squared distance from a point outside an axis-aligned box to it (0 inside).
 template <typename V, typename S>
-V segmentDistance(const V p[3], const S a[3], const S b[3]) {
+V boxOutsideDistance2(const V p[3], const S c[3], const S h[3]) {
+  using simd::vabs;
+  using simd::vmax;
+  const V ox = vmax(vabs(p[0] - c[0]) - h[0], V{}), oy = vmax(vabs(p[1] - c[1]) - h[1], V{}),
+          oz = vmax(vabs(p[2] - c[2]) - h[2], V{});
+  return ox * ox + oy * oy + oz * oz;
+}
+
+// Squared distance from a point to the segment a-b.
+template <typename V, typename S>
+V segmentDistance2(const V p[3], const S a[3], const S b[3]) {
   using simd::vmax;
   using simd::vmin;
   const S ab[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
@@ -30,7 +40,13 @@ V segmentDistance(const V p[3], const S a[3], const S b[3]) {
   const V ax = p[0] - a[0], ay = p[1] - a[1], az = p[2] - a[2];
   V t = (ax * ab[0] + ay * ab[1] + az * ab[2]) * (len2 > S(0) ? S(1) / len2 : S(0));
   t = vmin(vmax(t, V{}), V{} + S(1));
-  return norm3(ax - t * ab[0], ay - t * ab[1], az - t * ab[2]);
+  const V x = ax - t * ab[0], y = ay - t * ab[1], z = az - t * ab[2];
+  return x * x + y * y + z * z;
+}
+
+template <typename V, typename S>
+V segmentDistance(const V p[3], const S a[3], const S b[3]) {
+  return simd::vsqrt(segmentDistance2(p, a, b));
 }
 
 }  // namespace handover::geometry

@@ -20,29 +20,32 @@ class ManipulabilityCost final : public CostTermT<ManipulabilityCost> {
                       static_cast<S>(c_.weight / c_.threshold);
   }
 
-  // det(J J^T) by an LDL^T factorisation (no square roots), then its square root.
+  // det(J J^T) as the product of the pivots of symmetric Gaussian elimination (LDL^T in place, lower
+  // triangle; a pivot is clamped above zero only where it divides), then its square root.
   template <typename V, typename S>
   static V manipulability(const V (&J)[6][kDof]) {
+    // Fully unrolled, so that A lives in registers.
     V A[6][6];
+#pragma GCC unroll 6
     for (int r = 0; r < 6; ++r)
+#pragma GCC unroll 6
       for (int c = 0; c <= r; ++c) {
-        V acc = V{};
-        for (int j = 0; j < kDof; ++j) acc = acc + J[r][j] * J[c][j];
+        V acc = J[r][0] * J[c][0];
+#pragma GCC unroll 7
+        for (int j = 1; j < kDof; ++j) acc = acc + J[r][j] * J[c][j];
         A[r][c] = acc;
       }
-    V L[6][6], D[6];
-    V det = V{} + S(1);
-    for (int i = 0; i < 6; ++i) {
-      V d = A[i][i];
-      for (int m = 0; m < i; ++m) d = d - L[i][m] * L[i][m] * D[m];
-      D[i] = simd::vmax(d, V{} + S(1e-20));
-      det = det * d;
-      const V inv = S(1) / D[i];
+    V det = A[0][0];
+#pragma GCC unroll 6
+    for (int i = 0; i < 5; ++i) {
+      const V inv = S(1) / simd::vmax(A[i][i], V{} + S(1e-20));
+#pragma GCC unroll 6
       for (int r = i + 1; r < 6; ++r) {
-        V v = A[r][i];
-        for (int m = 0; m < i; ++m) v = v - L[r][m] * L[i][m] * D[m];
-        L[r][i] = v * inv;
+        const V f = A[r][i] * inv;
+#pragma GCC unroll 6
+        for (int c = i + 1; c <= r; ++c) A[r][c] = A[r][c] - f * A[c][i];
       }
+      det = det * A[i + 1][i + 1];
     }
     return simd::vsqrt(simd::vmax(det, V{}));
   }

@@ -22,8 +22,11 @@ class SelfCollisionCost final : public CostTermT<SelfCollisionCost> {
     for (const auto& [a, b] : cm.self_pairs) {
       const V* ba = k.bound[a];
       const V* bb = k.bound[b];
-      const V bd = geometry::norm3(ba[0] - bb[0], ba[1] - bb[1], ba[2] - bb[2]);
-      if (!simd::anyPositive(kin_.boundRadius<S>(a) + kin_.boundRadius<S>(b) - bd)) continue;
+      const V dx = ba[0] - bb[0], dy = ba[1] - bb[1], dz = ba[2] - bb[2];
+      const S reach = kin_.boundRadius<S>(a) + kin_.boundRadius<S>(b);
+      if (!simd::anyPositive(reach * reach - (dx * dx + dy * dy + dz * dz))) continue;  // squared: no root
+      kin_.needSpheres(k, a);
+      kin_.needSpheres(k, b);
       const CollisionModel::Link& la = cm.links[a];
       const CollisionModel::Link& lb = cm.links[b];
       for (int i = la.first; i < la.first + la.count; ++i)

@@ -12,7 +12,9 @@ struct ObstacleCostConfig {
   double margin = 0.0;     // m added to every robot sphere
 };
 
-// Shape provides active(g) and distance(p, g): the signed distance from a point to its surface.
+// Shape provides active(g), distance(p, g): the signed distance from a point to its surface, and
+// anyCloser(p, reach, g): whether any lane's distance is below reach > 0, tested on squared distances
+// (no square root: the bounding-sphere test runs for every link and step).
 template <typename Shape>
 class SphereObstacleCost final : public CostTermT<SphereObstacleCost<Shape>> {
  public:
@@ -26,10 +28,13 @@ class SphereObstacleCost final : public CostTermT<SphereObstacleCost<Shape>> {
     V sum = V{};
     const CollisionModel& cm = kin_.collision();
     for (size_t l = 0; l < cm.links.size(); ++l) {
-      const V d_bound = shape_.distance(k.bound[l], g);
-      if (!simd::anyPositive(kin_.boundRadius<S>(static_cast<int>(l)) + margin - d_bound)) continue;
-      for (int s = cm.links[l].first; s < cm.links[l].first + cm.links[l].count; ++s)
-        sum = sum + simd::vmax(kin_.radius<S>(s) + margin - shape_.distance(k.sphere[s], g), V{});
+      if (!shape_.anyCloser(k.bound[l], kin_.boundRadius<S>(static_cast<int>(l)) + margin, g)) continue;
+      kin_.needSpheres(k, static_cast<int>(l));
+      for (int s = cm.links[l].first; s < cm.links[l].first + cm.links[l].count; ++s) {
+        const S reach = kin_.radius<S>(s) + margin;
+        if (!shape_.anyCloser(k.sphere[s], reach, g)) continue;  // most spheres near an obstacle still miss it
+        sum = sum + simd::vmax(reach - shape_.distance(k.sphere[s], g), V{});
+      }
     }
     cost = cost + sum * static_cast<S>(c_.weight);
   }
@@ -45,6 +50,10 @@ struct TableShape {
   bool active(const PreparedGoals<S>& g) const { return g.has_table; }
   template <typename V, typename S>
   V distance(const V p[3], const PreparedGoals<S>& g) const { return geometry::boxDistance(p, g.table_c, g.table_h); }
+  template <typename V, typename S>
+  bool anyCloser(const V p[3], S reach, const PreparedGoals<S>& g) const {
+    return simd::anyPositive(reach * reach - geometry::boxOutsideDistance2(p, g.table_c, g.table_h));
+  }
 };
 
 struct HandShape {
@@ -53,6 +62,12 @@ struct HandShape {
   template <typename V, typename S>
   V distance(const V p[3], const PreparedGoals<S>& g) const {
     return geometry::norm3(p[0] - g.hand_c[0], p[1] - g.hand_c[1], p[2] - g.hand_c[2]) - g.hand_r;
+  }
+  template <typename V, typename S>
+  bool anyCloser(const V p[3], S reach, const PreparedGoals<S>& g) const {
+    const V dx = p[0] - g.hand_c[0], dy = p[1] - g.hand_c[1], dz = p[2] - g.hand_c[2];
+    const S r = reach + g.hand_r;
+    return simd::anyPositive(r * r - (dx * dx + dy * dy + dz * dz));
   }
 };
 
@@ -64,6 +79,11 @@ struct OcclusionShape {
   template <typename V, typename S>
   V distance(const V p[3], const PreparedGoals<S>& g) const {
     return geometry::segmentDistance(p, g.camera, g.hand_c) - static_cast<S>(radius);
+  }
+  template <typename V, typename S>
+  bool anyCloser(const V p[3], S reach, const PreparedGoals<S>& g) const {
+    const S r = reach + static_cast<S>(radius);
+    return simd::anyPositive(r * r - geometry::segmentDistance2(p, g.camera, g.hand_c));
   }
 };
 
