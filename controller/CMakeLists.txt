@@ -22,6 +22,7 @@ add_library(handover_mpc
   mpc/mpc_goals.cc
   mpc/mppi.cc
   mpc/rollout_kinematics.cc
+  mpc/worker_pool.cc
 )
 target_include_directories(handover_mpc PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(handover_mpc PUBLIC handover_controller yaml-cpp)

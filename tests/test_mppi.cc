@@ -156,6 +156,32 @@ TEST_F(MppiTest, SameSeedSamePlanOtherSeedOtherPlan) {
   EXPECT_NE(a[0], c[0]);
 }
 
+TEST_F(MppiTest, TwoThreadsGiveTheSameIterationsAsOne) {
+  Pose goal = chain_.tipPose(pandaHome());
+  goal.translation() += Eigen::Vector3d(0.1, 0.2, -0.1);
+  const MpcGoals goals = everything(goal);
+  auto run = [&](int threads, std::vector<double>* costs) {
+    MppiConfig c;
+    c.threads = threads;
+    c.particles = 203;  // blocks do not split evenly, the last one is partly padding
+    Mppi m(chain_, collision_, c);
+    for (int i = 0; i < 4; ++i) {
+      m.iterate(pandaHome(), Vec7::Constant(0.1), goals);
+      m.shift();
+    }
+    *costs = m.particleCosts();
+    return m.mean();
+  };
+  std::vector<double> c1, c2, c3;
+  const auto a = run(1, &c1), b = run(2, &c2), c = run(3, &c3);
+  for (size_t t = 0; t < a.size(); ++t) {
+    EXPECT_EQ(a[t], b[t]);  // bit for bit
+    EXPECT_EQ(a[t], c[t]);
+  }
+  EXPECT_EQ(c1, c2);
+  EXPECT_EQ(c1, c3);
+}
+
 TEST_F(MppiTest, ReachesAStaticPoseFromHomeWithinOneCentimetreAndFiveDegrees) {
   Mppi mppi(chain_, collision_, MppiConfig{});
   Pose goal = chain_.tipPose(pandaHome());
@@ -196,6 +222,7 @@ TEST_F(MppiTest, ShippedConfigFileHoldsTheDefaults) {
   const MppiConfig defaults;
   EXPECT_EQ(loaded.particles, defaults.particles);
   EXPECT_EQ(loaded.beta, defaults.beta);
+  EXPECT_EQ(loaded.threads, defaults.threads);
   ASSERT_EQ(loaded.dt.size(), defaults.dt.size());
   for (size_t i = 0; i < loaded.dt.size(); ++i) EXPECT_NEAR(loaded.dt[i], defaults.dt[i], 1e-12);
   RolloutKinematics kin(chain_, collision_);
@@ -223,6 +250,7 @@ TEST_F(MppiTest, ConfigErrorsNameTheKey) {
   MppiConfig c;
   EXPECT_THROW(load(YamlReader::fromString("{particles: 0}", "mpc.yaml"), c), InputError);
   EXPECT_THROW(load(YamlReader::fromString("{horizon: 3}", "mpc.yaml"), c), InputError);
+  EXPECT_THROW(load(YamlReader::fromString("{threads: 0}", "mpc.yaml"), c), InputError);
   EXPECT_THROW(CollisionModel::fromYamlFile(kScenes + "/panda/panda.urdf", chain_), InputError);
 }
 

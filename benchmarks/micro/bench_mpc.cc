@@ -1,5 +1,5 @@
-// One full MPPI iteration (sample, roll out, every cost, update) at 500 particles x 30 steps; the
-// kinematics of one rollout step; each cost term on its own.
+// One full MPPI iteration (sample, roll out, every cost, update) at 500 particles x 30 steps, on one
+// and on two threads (wall time); the kinematics of one rollout step; each cost term on its own.
 #include <benchmark/benchmark.h>
 
 #include "controller/mpc/cost_factory.h"
@@ -24,9 +24,12 @@ struct Problem {
   }
 };
 
+// range(0): threads (the particle blocks split between them; results do not depend on it).
 void BM_MppiIteration(benchmark::State& state) {
   Problem p;
-  Mppi mppi(p.chain, p.collision, MppiConfig{});
+  MppiConfig config;
+  config.threads = static_cast<int>(state.range(0));
+  Mppi mppi(p.chain, p.collision, config);
   const Vec7 q = pandaHome(), dq = Vec7::Zero();
   for (auto _ : state) {
     mppi.iterate(q, dq, p.goals);
@@ -37,7 +40,8 @@ void BM_MppiIteration(benchmark::State& state) {
   state.counters["s_per_particle_step"] = benchmark::Counter(states * static_cast<double>(state.iterations()),
                                                             benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_MppiIteration)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_MppiIteration)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_MppiIteration)->Name("BM_MppiIterationTwoThreads")->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
 void BM_RolloutStepKinematics(benchmark::State& state) {
   Problem p;

@@ -19,6 +19,7 @@ void load(const YamlReader& r, MppiConfig& c) {
   r.read("zero_sequences", c.zero_sequences, 0, 1000);
   r.read("acceleration_scale", c.acceleration_scale, 0.01, 1.0);
   r.read("iterations_per_step", c.iterations_per_step, 1, 100);
+  r.read("threads", c.threads, 1, 64);
   int seed = static_cast<int>(c.seed);
   r.read("seed", seed, 0, 2147483647);
   c.seed = static_cast<std::uint64_t>(seed);

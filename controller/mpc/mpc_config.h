@@ -18,12 +18,13 @@ struct MppiConfig {
   double beta = 10.0;              // softmax temperature on the costs (STORM: 1)
   double step_size = 0.98;         // mean <- (1 - step) mean + step * sum w_i a_i
   double noise_std = 0.1;          // rad/s^2, of the smooth acceleration noise (fixed covariance)
-  int noise_knots = 5;
-  bool resample_noise = true;      // each iteration picks new sequences from a pool (STORM: fixed samples)             // knots per joint over the horizon, joined by a Catmull-Rom spline
+  int noise_knots = 5;             // knots per joint over the horizon, joined by a Catmull-Rom spline
+  bool resample_noise = true;      // each iteration picks new sequences from a pool (STORM: fixed samples)
   int zero_sequences = 4;          // particles with zero acceleration throughout
   double acceleration_scale = 0.5; // actions are clamped to this share of the robot's acceleration limits
   int iterations_per_step = 1;
   std::uint64_t seed = 1;
+  int threads = 1;                 // rollouts split over this many threads; results do not depend on it
 };
 
 void load(const YamlReader& r, MppiConfig& c);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "controller/mpc/cost_factory.h"
 
@@ -36,12 +37,19 @@ Mppi::Mppi(const KinematicChain& chain, const CollisionModel& collision, const M
     time_left_[t] = left;
     left += config.dt[t];
   }
-  noise_.assign(static_cast<size_t>(blocks_) * H * kDof, simd::vf{});
+  if (config.threads < 1) throw std::invalid_argument("Mppi: threads must be at least 1");
+  workers_.resize(config.threads);
+  for (Worker& w : workers_) {
+    w.step = std::make_unique<StepKinematics<simd::vf>>();
+    w.noise.assign(static_cast<size_t>(H) * kDof, simd::vf{});
+  }
+  if (config.threads > 1) threads_ = std::make_unique<WorkerPool>(config.threads);
   rng_.seed(config.seed);
   drawNoise();
-  actions_ = noise_;
+  actions_.assign(static_cast<size_t>(blocks_) * H * kDof, simd::vf{});
   costs_.assign(static_cast<size_t>(blocks_) * simd::kLanes, 0.0);
   weights_ = costs_;
+  weighted_sum_.assign(static_cast<size_t>(H) * kDof, simd::vf{});
   reset();
 }
 
@@ -63,13 +71,8 @@ void Mppi::drawNoise() {
       }
   }
   std::uniform_int_distribution<int> pick(0, pool_size_ - 1);
-  for (int p = 2 + config_.zero_sequences; p < config_.particles; ++p) {
-    const int s = config_.resample_noise ? pick(rng_) : p;
-    for (int j = 0; j < kDof; ++j) {
-      const float* curve = &pool_[(static_cast<size_t>(s) * kDof + j) * H];
-      for (int t = 0; t < H; ++t) noise_[index(p / simd::kLanes, t, j)][p % simd::kLanes] = curve[t];
-    }
-  }
+  picks_.assign(config_.particles, -1);  // -1: no noise
+  for (int p = 2 + config_.zero_sequences; p < config_.particles; ++p) picks_[p] = config_.resample_noise ? pick(rng_) : p;
 }
 
 void Mppi::reset() {
@@ -84,26 +87,54 @@ void Mppi::shift() {
   best_.back() = best_[best_.size() - 2];
 }
 
-void Mppi::sampleActions() {
+// Block `b`'s action sequences: mean + its particles' pool noise, clamped (particle 1: the previous best;
+// the zero sequences: zero). The noise is gathered lane by lane into `noise` (L1-sized scratch) first:
+// the pool outgrows the L2 cache and is read at random, so a few sequences ahead are prefetched.
+void Mppi::sampleBlock(int b, std::vector<simd::vf>& noise) {
+  using simd::kLanes;
   const int H = horizon();
-  if (config_.resample_noise) drawNoise();  // cheap: picks from the pool
-  for (int b = 0; b < blocks_; ++b)
-    for (int t = 0; t < H; ++t)
-      for (int j = 0; j < kDof; ++j) {
-        const float lim = static_cast<float>(acc_limit_[j]);
-        simd::vf a = static_cast<float>(mean_[t][j]) + noise_[index(b, t, j)];
-        actions_[index(b, t, j)] = simd::vmin(simd::vmax(a, simd::splat(-lim)), simd::splat(lim));
-      }
+  const size_t sequence = static_cast<size_t>(kDof) * H;
+  simd::lane_float* out = reinterpret_cast<simd::lane_float*>(noise.data());
+  auto prefetch = [&](int p) {
+    if (p >= config_.particles || picks_[p] < 0) return;
+    const char* at = reinterpret_cast<const char*>(&pool_[picks_[p] * sequence]);
+    for (size_t i = 0; i < sequence * sizeof(float); i += 64) __builtin_prefetch(at + i);
+  };
+  constexpr int kAhead = 4;
+  for (int l = 0; l < std::min(kAhead, kLanes); ++l) prefetch(b * kLanes + l);
+  for (int l = 0; l < kLanes; ++l) {
+    const int p = b * kLanes + l;
+    prefetch(p + kAhead);
+    if (p >= config_.particles || picks_[p] < 0) {
+      for (size_t i = 0; i < sequence; ++i) out[i * kLanes + l] = 0.0f;
+      continue;
+    }
+    const float* curve = &pool_[picks_[p] * sequence];  // [joint][step]
+    for (int j = 0; j < kDof; ++j)
+      for (int t = 0; t < H; ++t) out[(static_cast<size_t>(t) * kDof + j) * kLanes + l] = curve[j * H + t];
+  }
+  simd::vf* actions = &actions_[index(b, 0, 0)];
   for (int t = 0; t < H; ++t)
     for (int j = 0; j < kDof; ++j) {
-      actions_[index(0, t, j)][1 % simd::kLanes] = static_cast<float>(std::clamp(best_[t][j], -acc_limit_[j], acc_limit_[j]));
-      for (int p = 2; p < 2 + config_.zero_sequences; ++p) actions_[index(p / simd::kLanes, t, j)][p % simd::kLanes] = 0.0f;
+      const float lim = static_cast<float>(acc_limit_[j]);
+      const simd::vf a = static_cast<float>(mean_[t][j]) + noise[static_cast<size_t>(t) * kDof + j];
+      actions[t * kDof + j] = simd::vmin(simd::vmax(a, simd::splat(-lim)), simd::splat(lim));
     }
+  simd::lane_float* lanes = reinterpret_cast<simd::lane_float*>(actions);
+  for (int p = std::max(b * kLanes, 1); p < std::min((b + 1) * kLanes, 2 + config_.zero_sequences); ++p)
+    for (int t = 0; t < H; ++t)
+      for (int j = 0; j < kDof; ++j)
+        lanes[(t * kDof + j) * kLanes + p % kLanes] =
+            p == 1 ? static_cast<float>(std::clamp(best_[t][j], -acc_limit_[j], acc_limit_[j])) : 0.0f;
 }
 
 void Mppi::rolloutBlock(int b, const Vec7& q0, const Vec7& dq0, std::vector<simd::vf>* per_term) {
+  rolloutBlock(b, q0, dq0, *workers_[0].step, per_term);
+}
+
+void Mppi::rolloutBlock(int b, const Vec7& q0, const Vec7& dq0, StepKinematics<simd::vf>& k,
+                        std::vector<simd::vf>* per_term) {
   using simd::vf;
-  StepKinematics<vf>& k = step_;
   for (int j = 0; j < kDof; ++j) {
     k.q[j] = simd::splat(static_cast<float>(q0[j]));
     k.dq[j] = simd::splat(static_cast<float>(dq0[j]));
@@ -136,8 +167,18 @@ void Mppi::rolloutBlock(int b, const Vec7& q0, const Vec7& dq0, std::vector<simd
 
 void Mppi::iterate(const Vec7& q, const Vec7& dq, const MpcGoals& goals) {
   goals_f_.prepare(goals);
-  sampleActions();
-  for (int b = 0; b < blocks_; ++b) rolloutBlock(b, q, dq);
+  if (config_.resample_noise) drawNoise();  // cheap after the first call: picks from the pool
+  // Blocks are independent and each is computed the same way on any worker: the split changes no result.
+  auto job = [&](int w) {
+    Worker& worker = workers_[w];
+    const int n = static_cast<int>(workers_.size());
+    for (int b = blocks_ * w / n; b < blocks_ * (w + 1) / n; ++b) {
+      sampleBlock(b, worker.noise);
+      rolloutBlock(b, q, dq, *worker.step);
+    }
+  };
+  if (threads_) threads_->run(job);
+  else job(0);
 
   const int n = config_.particles;
   int best = 0;
@@ -146,14 +187,24 @@ void Mppi::iterate(const Vec7& q, const Vec7& dq, const MpcGoals& goals) {
   best_cost_ = costs_[best];
   double sum = 0;
   for (int p = 0; p < n; ++p) sum += weights_[p] = std::exp(-(costs_[p] - best_cost_) / config_.beta);
-  const double step = config_.step_size;
-  for (int t = 0; t < horizon(); ++t) {
-    Vec7 avg = Vec7::Zero();
-    for (int p = 0; p < n; ++p) {
-      const double w = weights_[p] / sum;
-      if (w < 1e-12) continue;
-      for (int j = 0; j < kDof; ++j) avg[j] += w * action(p, t, j);
+  // The weighted mean in lanes, in memory order: weights normalised in double, accumulated in float.
+  // Weights below 1e-12 (and padding lanes) count as 0: tiny floats would be denormal, and slow.
+  const int H = horizon();
+  std::fill(weighted_sum_.begin(), weighted_sum_.end(), simd::vf{});
+  for (int b = 0; b < blocks_; ++b) {
+    simd::vf w{};
+    for (int l = 0; l < simd::kLanes; ++l) {
+      const int p = b * simd::kLanes + l;
+      const double wp = p < n ? weights_[p] / sum : 0.0;
+      w[l] = wp < 1e-12 ? 0.0f : static_cast<float>(wp);
     }
+    const simd::vf* a = &actions_[index(b, 0, 0)];
+    for (int i = 0; i < H * kDof; ++i) weighted_sum_[i] = weighted_sum_[i] + w * a[i];
+  }
+  const double step = config_.step_size;
+  for (int t = 0; t < H; ++t) {
+    Vec7 avg;
+    for (int j = 0; j < kDof; ++j) avg[j] = simd::sum(weighted_sum_[static_cast<size_t>(t) * kDof + j]);
     mean_[t] = (1 - step) * mean_[t] + step * avg;
     for (int j = 0; j < kDof; ++j) best_[t][j] = action(best, t, j);
   }

@@ -13,6 +13,7 @@
 #include "controller/kinematics/kinematic_chain.h"
 #include "controller/mpc/cost_term.h"
 #include "controller/mpc/mpc_config.h"
+#include "controller/mpc/worker_pool.h"
 
 namespace handover {
 
@@ -47,8 +48,15 @@ class Mppi {
 
  private:
   size_t index(int block, int t, int j) const { return (static_cast<size_t>(block) * horizon() + t) * kDof + j; }
-  void sampleActions();
+  void sampleBlock(int b, std::vector<simd::vf>& noise);
+  void rolloutBlock(int b, const Vec7& q, const Vec7& dq, StepKinematics<simd::vf>& k, std::vector<simd::vf>* per_term = nullptr);
   void drawNoise();
+
+  // Each worker's own buffers (DESIGN: read-only model, per-thread data).
+  struct Worker {
+    std::unique_ptr<StepKinematics<simd::vf>> step;
+    std::vector<simd::vf> noise;  // [step][joint]
+  };
 
   MppiConfig config_;
   RolloutKinematics kin_;
@@ -56,15 +64,18 @@ class Mppi {
   Vec7 acc_limit_;
   int blocks_;
   std::vector<double> time_left_;
-  std::vector<simd::vf> noise_, actions_;  // [block][step][joint]
+  std::vector<simd::vf> actions_;  // [block][step][joint]
   std::vector<Vec7> mean_, best_;
   std::vector<double> costs_, weights_;
+  std::vector<simd::vf> weighted_sum_;  // [step][joint], lanes summed at the end
   double best_cost_ = 0;
   std::mt19937_64 rng_;
   std::vector<float> pool_;  // [sequence][joint][step]
   int pool_size_ = 0;
+  std::vector<int> picks_;  // this iteration's pool sequence per particle (-1: no noise)
   PreparedGoals<float> goals_f_;
-  StepKinematics<simd::vf> step_;
+  std::vector<Worker> workers_;
+  std::unique_ptr<WorkerPool> threads_;  // with threads > 1
 };
 
 }  // namespace handover

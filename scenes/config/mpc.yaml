@@ -16,6 +16,7 @@ mppi:
   acceleration_scale: 0.5   # actions clamped to this share of the robot's acceleration limits
   iterations_per_step: 1
   seed: 1
+  threads: 1                # rollouts split over this many threads (same results for any count)
 costs:
   pose_goal: {weight: 1.0, alpha_rot: 70.0, alpha_pos: 220.0}
   straight_line: {weight: 30.0, min_speed: 0.01, fade_distance: 0.1}
