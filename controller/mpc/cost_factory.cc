@@ -17,11 +17,13 @@ namespace {
 
 using Maker = std::function<std::unique_ptr<CostTerm>(const YamlReader&, const RolloutKinematics&, const JointLimits&)>;
 
-ObstacleCostConfig obstacleConfig(const YamlReader& r, double default_margin = 0.0) {
+ObstacleCostConfig obstacleConfig(const YamlReader& r, double default_margin = 0.0, double default_tcp_radius = -1.0) {
   ObstacleCostConfig c;
   c.margin = default_margin;
+  c.tcp_radius = default_tcp_radius;
   r.read("weight", c.weight, 0, 1e9);
   r.read("margin", c.margin, 0, 1);
+  r.read("tcp_radius", c.tcp_radius, -1, 1);
   return c;
 }
 
@@ -62,7 +64,8 @@ const std::vector<std::pair<std::string, Maker>>& registry() {
       {"occlusion", [](const YamlReader& r, const RolloutKinematics& kin, const JointLimits&) {
          OcclusionShape shape;
          r.read("radius", shape.radius, 0, 1);
-         return std::make_unique<SphereObstacleCost<OcclusionShape>>("occlusion", kin, obstacleConfig(r), shape);
+         // The fingers between the camera and the hand hide it too: keep the TCP out (1 cm).
+         return std::make_unique<SphereObstacleCost<OcclusionShape>>("occlusion", kin, obstacleConfig(r, 0.0, 0.01), shape);
        }},
       {"self_collision", [](const YamlReader& r, const RolloutKinematics& kin, const JointLimits&) {
          SelfCollisionCostConfig c;

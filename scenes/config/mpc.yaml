@@ -22,9 +22,10 @@ costs:
   straight_line: {weight: 30.0, min_speed: 0.01, fade_distance: 0.1}
   joint_goal: {weight: 100.0}
   goal_velocity: {weight: 50.0, radius: 0.15}
-  table_collision: {weight: 5000.0, margin: 0.0}
-  hand_collision: {weight: 5000.0, margin: 0.03}
-  occlusion: {weight: 5000.0, margin: 0.0, radius: 0.05}
+  # tcp_radius >= 0 keeps the TCP point out too (the fingers carry no spheres); -1: off
+  table_collision: {weight: 5000.0, margin: 0.0, tcp_radius: -1.0}
+  hand_collision: {weight: 5000.0, margin: 0.03, tcp_radius: -1.0}
+  occlusion: {weight: 5000.0, margin: 0.0, radius: 0.05, tcp_radius: 0.01}
   self_collision: {weight: 5000.0}
   joint_limits: {weight: 5000.0, shrink: 0.05}
   manipulability: {weight: 30.0, threshold: 0.03}

@@ -10,6 +10,9 @@ namespace handover {
 struct ObstacleCostConfig {
   double weight = 5000.0;  // the paper's constraint weight
   double margin = 0.0;     // m added to every robot sphere
+  // >= 0: the TCP point too, as a sphere of this radius (m). The fingers carry no collision spheres, and
+  // the TCP sits 5 cm beyond the hand's.
+  double tcp_radius = -1.0;
 };
 
 // Shape provides active(g), distance(p, g): the signed distance from a point to its surface, and
@@ -36,6 +39,7 @@ class SphereObstacleCost final : public CostTermT<SphereObstacleCost<Shape>> {
         sum = sum + simd::vmax(reach - shape_.distance(k.sphere[s], g), V{});
       }
     }
+    if (c_.tcp_radius >= 0) sum = sum + simd::vmax(static_cast<S>(c_.tcp_radius) + margin - shape_.distance(k.tcp_p, g), V{});
     cost = cost + sum * static_cast<S>(c_.weight);
   }
 
