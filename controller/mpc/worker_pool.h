@@ -1,7 +1,10 @@
 #pragma once
 // A fixed set of threads that run one job together and return: the MPC splits its particle blocks over
 // them each iteration. The caller's thread is worker 0, so a pool of one starts no thread. run() allocates
-// nothing; the job is called with each worker's index and must not throw.
+// nothing; the job is called with each worker's index and must not throw. Waiting threads spin for a short
+// while before they sleep: waking a sleeping thread costs tens of microseconds in a virtual machine, a
+// tenth of an iteration.
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
@@ -33,9 +36,9 @@ class WorkerPool {
   std::condition_variable start_, done_;
   void* job_ = nullptr;
   void (*call_)(void*, int) = nullptr;
-  std::uint64_t generation_ = 0;
-  int pending_ = 0;
-  bool stop_ = false;
+  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<int> pending_{0};
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace handover
