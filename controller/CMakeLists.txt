@@ -28,3 +28,14 @@ target_include_directories(handover_mpc PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(handover_mpc PUBLIC handover_controller yaml-cpp)
 # The rollout's lanes: -fno-math-errno lets sqrt vectorise; SIMD code is checked against the double reference.
 target_compile_options(handover_mpc PRIVATE -fno-math-errno)
+
+# The task layer and the baseline: state machine, grasp selection, reachability, motion policies.
+add_library(handover_task
+  baseline/reactive_policy.cc
+  task/grasp_selector.cc
+  task/ik_reachability.cc
+  task/mpc_policy.cc
+  task/task_state_machine.cc
+)
+target_include_directories(handover_task PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(handover_task PUBLIC handover_mpc)

@@ -1,4 +1,7 @@
 add_library(handover_sim
+  antipodal_grasps.cc
+  oracle_perception.cc
+  shape_distance.cc
   hand_model.cc
   handover_events.cc
   handover_mjcf.cc
@@ -22,5 +25,5 @@ add_library(handover_sim
 target_include_directories(handover_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(handover_sim PRIVATE HANDOVER_DEFAULT_SCENES_DIR="${HANDOVER_DEFAULT_SCENES_DIR}")
 target_link_libraries(handover_sim
-  PUBLIC handover_controller handover_perception handover_mpc mujoco::mujoco
+  PUBLIC handover_controller handover_perception handover_mpc handover_task mujoco::mujoco
   PRIVATE PkgConfig::TINYXML2 PkgConfig::OSMESA)

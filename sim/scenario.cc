@@ -102,6 +102,11 @@ Scenario readScenario(const YamlReader& r, const std::string& scenes_dir) {
     w.read("duration_s", s.withdraw_duration_s, 0.2, 10);
     w.finish();
   }
+  if (r.has("let_go_at_s")) {
+    double at = 0;
+    r.read("let_go_at_s", at, 0, 600);
+    s.let_go_at_s = at;
+  }
   if (r.has("retreat")) {
     const YamlReader t = r.child("retreat");
     t.read("delay_s", s.retreat_delay_s, 0, 10);

@@ -37,6 +37,7 @@ struct Scenario {
   double push_distance_m = 0.0;      // > 0: push toward the gripper on first robot-object contact
   double push_duration_s = 0.3;
   std::optional<double> withdraw_at_s;  // the hand pulls back to rest (failure tests)
+  std::optional<double> let_go_at_s;    // the human lets go at this time, whatever the robot does (failure tests)
   double withdraw_duration_s = 1.0;
   double retreat_delay_s = 0.3;      // after letting go, the hand returns to rest
   double retreat_duration_s = 1.0;

@@ -49,15 +49,17 @@ void ScriptedHuman::letGo() {
   motion_.startRetreat(release_time_);
 }
 
-Pose ScriptedHuman::heldObjectPose() const {
+Pose ScriptedHuman::palmPose() const {
   const mjData* d = world_.data();
   Pose T = Pose::Identity();
   const mjtNum* p = d->mocap_pos + 3 * mocap_;
   const mjtNum* q = d->mocap_quat + 4 * mocap_;
   T.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
   T.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
-  return T * T_palm_object_;
+  return T;
 }
+
+Pose ScriptedHuman::heldObjectPose() const { return palmPose() * T_palm_object_; }
 
 void ScriptedHuman::placeAt(double t) {
   mjData* d = world_.data();
@@ -82,6 +84,7 @@ void ScriptedHuman::control() {
     motion_.startPush(t, -Eigen::Vector3d(R[2], R[5], R[8]));  // against the gripper's approach axis
   }
   if (holding() && monitor_.bothFingersDuration() >= scenario_.release_contact_s) letGo();
+  if (holding() && scenario_.let_go_at_s && t >= *scenario_.let_go_at_s) letGo();
   // Kinematics for the next step reads the mocap pose set now.
   setPose(d->mocap_pos + 3 * mocap_, d->mocap_quat + 4 * mocap_, motion_.T_world_palm(t + world_.timestep()));
 }

@@ -3,7 +3,8 @@
 // grip weld, and lets go by HandoverSim's rule: once both gripper fingers have touched the object for
 // the scenario's release time (0.1 s). It never lets go otherwise. Triggers: the rotation starts when
 // any robot joint moves faster than the scenario's threshold; the push starts at the first robot-object
-// contact and goes along the gripper's approach axis, into the gripper.
+// contact and goes along the gripper's approach axis, into the gripper. A scenario's let_go_at_s makes the
+// human let go at that time regardless (failure tests).
 #include <vector>
 
 #include "sim/handover_monitor.h"
@@ -27,7 +28,8 @@ class ScriptedHuman {
   void letGo();
   // Puts hand and object where the script has them at time t, at rest (rendering a still scene).
   void placeAt(double t);
-  // Object pose where the hand holds it now (the weld's target).
+  // The palm's pose now (the mocap body), and the object pose where the hand holds it (the weld's target).
+  Pose palmPose() const;
   Pose heldObjectPose() const;
 
  private:

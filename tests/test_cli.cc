@@ -125,6 +125,66 @@ TEST(Cli, MalformedScenarioExitsWithCode2NamingFileAndKey) {
   std::filesystem::remove(bad);
 }
 
+TEST(Cli, RunAndBenchRejectUnknownNamesWithCode2) {
+  const std::string scenario = std::string(HANDOVER_TEST_SCENES_DIR) + "/scenarios/location_banana_center_end.yaml";
+  struct Case {
+    std::string args, says;
+  };
+  for (const Case& c : {Case{"run --scenario " + scenario + " --method rrt", "unknown method (known: mpc, mpc-r, mpc-goalset, yang2021, yang2021-r)"},
+                        Case{"run --method mpc", "missing required option '--scenario'"},
+                        Case{"run --scenario " + scenario + " --method mpc --seed -4", "--seed"},
+                        Case{"bench --suite everything --out /tmp/handover_never_written", "unknown suite (known: location, rotation, household, smoke)"},
+                        Case{"bench --suite smoke --methods mpc,foo --out /tmp/handover_never_written", "--methods: foo: unknown method"},
+                        Case{"bench --suite smoke", "missing required option '--out'"}}) {
+    const Result r = run(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.says), std::string::npos) << c.args << "\n" << r.out;
+  }
+  EXPECT_FALSE(std::filesystem::exists("/tmp/handover_never_written"));
+}
+
+TEST(Cli, RunWritesEpisodeJson) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "handover_cli_run";
+  std::filesystem::remove_all(dir);
+  const std::string scenario = std::string(HANDOVER_TEST_SCENES_DIR) + "/scenarios/location_cracker_box_center_bottom.yaml";
+  const Result r = run("run --scenario " + scenario + " --method yang2021 --seed 2 --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("location_cracker_box_center_bottom yang2021 seed 2: success"), std::string::npos) << r.out;
+  std::ifstream in((dir / "episode.json").string());
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* key : {"scenario", "method", "seed", "success", "failure", "approach_time_s", "total_time_s", "grasp_attempts",
+                          "tcp_speed", "tcp_acc", "tcp_jerk", "min_hand_distance_m", "occluded_fraction", "compute"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  for (const char* key : {"mean", "median", "p95", "max"}) EXPECT_TRUE(j["tcp_jerk"].contains(key)) << key;
+  EXPECT_TRUE(j["failure"].is_null());
+  EXPECT_TRUE(j["compute"].contains("grasp_generation"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, BenchResumesWithoutRedoingFinishedEpisodes) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "handover_cli_bench";
+  std::filesystem::remove_all(dir);
+  const std::string args = "bench --suite smoke --methods yang2021 --jobs 2 --quiet 1 --out " + dir.string();
+  Result r = run(args);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("2 episodes run, 0 reused"), std::string::npos) << r.out;
+  const auto episode = dir / "episodes" / "location_pepper_bottle_center_lying" / "yang2021" / "seed_1.json";
+  ASSERT_TRUE(std::filesystem::exists(episode));
+  std::filesystem::remove(episode);  // as if interrupted before it finished
+  r = run(args);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("1 episodes run, 1 reused"), std::string::npos) << r.out;
+  std::ifstream in((dir / "summary.csv").string());
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_EQ(header.rfind("method,configurations,episodes,successes,success_rate", 0), 0u) << header;
+  EXPECT_EQ(row.rfind("yang2021,2,2,", 0), 0u) << row;
+  EXPECT_TRUE(std::filesystem::exists(dir / "summary.md"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "configurations.csv"));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 
 namespace {

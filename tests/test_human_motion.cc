@@ -24,9 +24,9 @@ TEST(MinimumJerk, EndsAtRestAndIsSymmetric) {
   EXPECT_EQ(minimumJerk(1), 1);
   EXPECT_EQ(minimumJerk(2), 1);
   EXPECT_NEAR(minimumJerk(0.5), 0.5, 1e-15);
-  const double h = 1e-6;
-  EXPECT_NEAR((minimumJerk(h) - minimumJerk(0)) / h, 0, 1e-9);
-  EXPECT_NEAR((minimumJerk(1) - minimumJerk(1 - h)) / h, 0, 1e-9);
+  const double h = 1e-4;  // the slope over h is about 10 h^2 at both ends
+  EXPECT_NEAR((minimumJerk(h) - minimumJerk(0)) / h, 0, 2e-7);
+  EXPECT_NEAR((minimumJerk(1) - minimumJerk(1 - h)) / h, 0, 2e-7);
   EXPECT_NEAR((minimumJerk(0.5 + h) - minimumJerk(0.5 - h)) / (2 * h), 1.875, 1e-6);  // peak speed
 }
 

@@ -18,7 +18,14 @@ constexpr const char* kUsage =
     "                                        scenario, the human holds its object at the handover pose\n"
     "  reach  --target x,y,z,qw,qx,qy,qz [--record FILE.mp4] [--timeout S] [--config mpc.yaml]\n"
     "                                        MPC drives the simulated Panda from home to the TCP pose (JSON result;\n"
-    "                                        exit 1 if not reached before the timeout)\n";
+    "                                        exit 1 if not reached before the timeout)\n"
+    "  run    --scenario FILE --method NAME [--seed N] [--out DIR] [--record FILE.mp4] [--config episode.yaml]\n"
+    "                                        one handover episode; methods: mpc, mpc-r, mpc-goalset, yang2021,\n"
+    "                                        yang2021-r; writes DIR/episode.json (exit 1 if the handover failed)\n"
+    "  bench  --suite location|rotation|household|smoke --out DIR [--methods a,b,...] [--trials N]\n"
+    "         [--successes K] [--jobs N] [--config episode.yaml] [--quiet 1]\n"
+    "                                        the paper's protocol: trials per configuration until K successes (cap\n"
+    "                                        N), episodes in parallel, resumable; summary.md/.csv per method\n";
 
 }  // namespace
 
@@ -33,6 +40,8 @@ int main(int argc, char** argv) {
     if (command == "fk") return cli::runFk(argc, argv);
     if (command == "render") return cli::runRender(argc, argv);
     if (command == "reach") return cli::runReach(argc, argv);
+    if (command == "run") return cli::runRun(argc, argv);
+    if (command == "bench") return cli::runBench(argc, argv);
     std::cerr << "handover: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const cli::UsageError& e) {

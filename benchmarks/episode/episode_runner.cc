@@ -1,0 +1,272 @@
+#include "benchmarks/episode/episode_runner.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include "benchmarks/cli/video_writer.h"
+#include "benchmarks/episode/delayed_queue.h"
+#include "benchmarks/episode/methods.h"
+#include "benchmarks/episode/motion_metrics.h"
+#include "controller/common/input_error.h"
+#include "controller/kinematics/inverse_kinematics.h"
+#include "controller/mpc/collision_model.h"
+#include "controller/robot/panda_constants.h"
+#include "controller/task/ik_reachability.h"
+#include "controller/task/mpc_policy.h"
+#include "sim/mjcf_xml.h"
+#include "sim/oracle_perception.h"
+#include "sim/primitive_distance.h"
+#include "sim/rgbd_camera.h"
+#include "sim/scene_obstacles.h"
+#include "sim/shape_distance.h"
+#include "sim/sim_robot.h"
+
+namespace handover {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Independent streams for the modules, all from the episode seed and the scenario's seed.
+uint64_t streamSeed(uint64_t seed, uint64_t scenario_seed, uint64_t stream) {
+  uint64_t x = seed * 0x9E3779B97F4A7C15ull ^ (scenario_seed + 0x632BE59BD9B4E019ull) * (stream + 1);
+  x ^= x >> 31;
+  return x * 0xBF58476D1CE4E5B9ull;
+}
+
+long ticksOf(double seconds, double period) { return std::lround(seconds / period); }
+
+class Timer {
+ public:
+  explicit Timer(std::vector<double>& sink) : sink_(sink), start_(Clock::now()) {}
+  ~Timer() { sink_.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start_).count()); }
+
+ private:
+  std::vector<double>& sink_;
+  Clock::time_point start_;
+};
+
+Pose placePose(const Eigen::Vector3d& p) {
+  Pose T = Pose::Identity();
+  T.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();  // pointing down
+  T.translation() = p;
+  return T;
+}
+
+std::string viewerCameraMjcf() {
+  const Eigen::Vector3d eye(1.35, -1.05, 0.85), target(0.45, 0.0, 0.25);
+  return "<mujoco><worldbody><camera name='viewer' pos='" + mjcf::vec(eye) + "' xyaxes='" + lookAtXyAxes(eye, target) +
+         "' fovy='50'/></worldbody></mujoco>";
+}
+
+}  // namespace
+
+EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_name, uint64_t seed,
+                         const EpisodeConfig& config, const EpisodeOptions& options) {
+  const auto wall_start = Clock::now();
+  const Method& method = methodByName(method_name);
+  const std::string scenes = scenesDir();
+
+  SceneConfig scene;
+  if (!options.record_path.empty()) scene.extra_mjcf.push_back(viewerCameraMjcf());
+  auto handover = HandoverWorld::create(scenario, scene);
+  World& world = handover->world();
+  const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenes));
+  const CollisionModel collision = CollisionModel::fromYamlFile(scenes + "/panda/collision_spheres.yaml", chain);
+  SimRobot robot(world, chain);
+  robot.configure();
+  robot.activate();
+  const double dt = robot.period();
+
+  OracleGraspSource grasp_source(*handover, config.oracle, streamSeed(seed, scenario.seed, 1));
+  OracleHandTracker tracker(*handover, config.tracker_noise, streamSeed(seed, scenario.seed, 2));
+
+  const Vec7 q_home = pandaHome();
+  const IkResult place = solveIk(chain, placePose(config.task.place_position), q_home);
+  if (!place.converged) throw InputError("task", "place_position", "not reachable with the TCP pointing down");
+  IkReachability reachability(chain, defaultIkSeeds());
+  GraspSelector selector(config.selection, method.reachability ? &reachability : nullptr, chain.tipPose(q_home));
+  ForceThresholdContact contact;
+  TaskConfig task_config = config.task;
+  task_config.goal_set = method.goal_set;
+  TaskStateMachine task(task_config, selector, contact, robot, q_home, place.q);
+
+  MppiConfig mppi_config = config.mppi;
+  mppi_config.seed = static_cast<int>(streamSeed(seed, scenario.seed, 3) % 1000000007ull);
+  std::unique_ptr<Mppi> mppi;
+  std::unique_ptr<MotionPolicy> policy;
+  if (method.mpc) {
+    mppi = std::make_unique<Mppi>(chain, collision, mppi_config, config.costs.get());
+    policy = std::make_unique<MpcPolicy>(*mppi, chain, config.reactive, q_home, dt);
+  } else {
+    policy = std::make_unique<ReactivePolicy>(chain, config.reactive, q_home, dt);
+  }
+  MotionObstacles obstacles;
+  obstacles.table = boxObstacleFromGeom(world, "table_top");
+  obstacles.camera = scene.camera.position;
+
+  std::unique_ptr<RgbdCamera> camera;
+  std::unique_ptr<VideoWriter> video;
+  if (!options.record_path.empty()) {
+    RenderOptions render;
+    render.segmentation = false;
+    camera = std::make_unique<RgbdCamera>(world, "viewer", options.video_width, options.video_height, render);
+    video = std::make_unique<VideoWriter>(options.record_path, options.video_width, options.video_height, 30.0);
+  }
+
+  std::map<std::string, std::vector<double>> ms;  // compute time per module call
+  const long tracking_every = std::max(1L, ticksOf(1 / config.body_tracking.rate_hz, dt));
+  const long grasps_every = std::max(1L, ticksOf(1 / config.grasp_generation.rate_hz, dt));
+  const long tracking_latency = ticksOf(config.body_tracking.latency_s, dt);
+  const long grasps_latency = ticksOf(config.grasp_generation.latency_s, dt);
+  const long frame_every = ticksOf(1 / 30.0, dt);
+  const long limit = ticksOf(config.time_limit_s, dt);
+  DelayedQueue<HandObservation> hand_queue;
+  DelayedQueue<std::vector<GraspCandidate>> grasp_queue;
+  std::vector<double> grasp_times;
+
+  const std::vector<HandPrimitive> hand_shape = scenario.hand.posed(scenario.holdingWay().grip);
+  std::vector<Pose> frames;
+  MotionMetrics motion;
+  double min_hand_distance = std::numeric_limits<double>::infinity();
+  int occlusion_checks = 0, occluded = 0;
+
+  EpisodeResult result;
+  result.scenario = scenario.name;
+  result.method = method.name;
+  result.seed = seed;
+  RobotState state;
+  RgbdFrame frame;
+  robot.read(state);
+  policy->reset(state);
+  bool opening_checked = false;
+
+  long k = 0;
+  for (; k <= limit; ++k) {
+    robot.read(state);
+    const double t = state.time;
+    if (k % tracking_every == 0) {
+      Timer timer(ms["body_tracking"]);
+      hand_queue.push(k + tracking_latency, tracker.observe(t));
+    }
+    if (k % grasps_every == 0) {
+      Timer timer(ms["grasp_generation"]);
+      grasp_queue.push(k + grasps_latency, grasp_source.generate(t));
+      grasp_times.push_back(t);
+    }
+    HandObservation hand;
+    while (hand_queue.pop(k, hand)) {
+      task.onHand(hand);
+      obstacles.hand = SphereObstacle{hand.p_base_hand, config.hand_sphere_radius};
+    }
+    std::vector<GraspCandidate> grasps;
+    while (grasp_queue.pop(k, grasps)) {
+      Timer timer(ms["grasp_selection"]);
+      task.onGrasps(t, grasps);
+    }
+    MotionRequest request;
+    {
+      Timer timer(ms["task"]);
+      request = task.update(state);
+    }
+    JointVelocities command;
+    {
+      Timer timer(ms[method.mpc ? "motion_mpc" : "motion_reactive"]);
+      command = policy->update(state, request, obstacles);
+    }
+    if (robot.write(command) != ReturnType::kOk) ++result.rejected_commands;
+    {
+      Timer timer(ms["physics"]);
+      world.step();
+    }
+
+    if (std::getenv("HANDOVER_TRACE") && k % 250 == 0) {
+      const Pose T = robot.tcpPoseTruth();
+      std::fprintf(stderr, "%6.2f %-14s tcp %.3f %.3f %.3f", t, taskStateName(task.state()), T.translation().x(), T.translation().y(), T.translation().z());
+      if (!request.tcp_goals.empty()) {
+        const Pose& G = request.tcp_goals.front();
+        std::fprintf(stderr, " goal %.3f %.3f %.3f d %.3f ang %.1f n %zu", G.translation().x(), G.translation().y(), G.translation().z(),
+                     (G.translation() - T.translation()).norm(), Eigen::AngleAxisd(G.linear().transpose() * T.linear()).angle() * 57.3, request.tcp_goals.size());
+      }
+      std::fprintf(stderr, "\n");
+    }
+    // Metrics, from the robot's first move on.
+    const bool working = task.times().approach_started >= 0;
+    if (working) motion.add(robot.tcpPoseTruth().translation());
+    if (working && k % 10 == 0) {
+      chain.forward(state.q, frames);
+      const Pose T_palm = handover->human().palmPose();
+      for (const CollisionModel::Link& link : collision.links)
+        for (int s = link.first; s < link.first + link.count; ++s) {
+          const Eigen::Vector4d& sphere = collision.spheres[s];
+          const Eigen::Vector3d c = frames[link.frame] * Eigen::Vector3d(sphere.head<3>());
+          min_hand_distance = std::min(min_hand_distance, handDistance(hand_shape, T_palm, c) - sphere[3]);
+        }
+    }
+    if (working && k % tracking_every == 0) {
+      chain.forward(state.q, frames);
+      const Eigen::Vector3d palm = handover->human().palmPose().translation();
+      bool blocked = false;
+      for (const CollisionModel::Link& link : collision.links)
+        for (int s = link.first; s < link.first + link.count && !blocked; ++s) {
+          const Eigen::Vector4d& sphere = collision.spheres[s];
+          blocked = geometry::segmentSphereDistance(*obstacles.camera, palm, frames[link.frame] * Eigen::Vector3d(sphere.head<3>()), sphere[3]) < 0;
+        }
+      ++occlusion_checks;
+      occluded += blocked;
+    }
+    if (video && k % frame_every == 0 && camera->capture(frame)) video->write(frame);
+
+    // Outcome.
+    const HandoverMonitor& monitor = handover->monitor();
+    if (!monitor.contacts().empty()) {
+      result.failure = "hand_contact";
+      break;
+    }
+    if (task.state() == TaskState::kDropOpen && !opening_checked) {
+      opening_checked = true;
+      const double gap = (handover->objectPose().translation() - robot.tcpPoseTruth().translation()).norm();
+      if (!monitor.released() || gap > config.place_hold_distance + scenario.object.boundingRadius()) {
+        result.failure = "object_drop";
+        break;
+      }
+    }
+    if (task.times().placed >= 0) {  // checked above: held by the robot alone, at the place pose
+      result.success = true;
+      break;
+    }
+    if (monitor.dropped()) {
+      result.failure = "object_drop";
+      break;
+    }
+    if (task.presentedWithoutGrasp(t) >= config.no_grasp_s) {
+      result.failure = "no_grasp";
+      break;
+    }
+  }
+  if (!result.success && result.failure.empty()) result.failure = "timeout";
+
+  const double t0 = handover->human().motion().handoverPoseTime();
+  const TaskTimes& times = task.times();
+  if (result.success) {
+    result.approach_time_s = times.closing_started - t0;
+    result.total_time_s = times.retreat_done - t0;
+  }
+  result.grasp_attempts = task.graspAttempts();
+  result.tcp_speed = motion.speed();
+  result.tcp_acc = motion.acceleration();
+  result.tcp_jerk = motion.jerk();
+  result.min_hand_distance_m = std::isfinite(min_hand_distance) ? min_hand_distance : -1;
+  result.occluded_fraction = occlusion_checks ? static_cast<double>(occluded) / occlusion_checks : 0;
+  result.events = handover->monitor().events();
+  for (auto& [module, samples] : ms) result.compute.push_back({module, summarize(samples)});
+  result.sim_time_s = world.time();
+  result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  result.task_log = task.log();
+  return result;
+}
+
+}  // namespace handover

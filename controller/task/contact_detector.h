@@ -1,0 +1,41 @@
+#pragma once
+// Detects the human pushing the object into the gripper (or the gripper touching it) from the robot's
+// own signals. The paper learns it (a temporal conv net on F/T and joint signals); the first
+// implementation is a threshold on the wrist force (ForceThresholdContact).
+#include "controller/robot/robot_state.h"
+
+namespace handover {
+
+class ContactDetector {
+ public:
+  virtual ~ContactDetector() = default;
+  // Forget the past and take the current signals as contact-free (e.g. when a grasp motion starts).
+  virtual void reset(const RobotState& state) = 0;
+  // Called every robot period; true while contact is detected.
+  virtual bool update(const RobotState& state) = 0;
+};
+
+struct ForceThresholdConfig {
+  double force_threshold_n = 4.0;  // change of the external force since reset
+  int consecutive = 5;             // periods above threshold before it fires (rejects single-sample spikes)
+};
+
+class ForceThresholdContact final : public ContactDetector {
+ public:
+  explicit ForceThresholdContact(const ForceThresholdConfig& config = {}) : config_(config) {}
+  void reset(const RobotState& state) override {
+    baseline_ = state.O_F_ext_hat_K.head<3>();
+    above_ = 0;
+  }
+  bool update(const RobotState& state) override {
+    above_ = (state.O_F_ext_hat_K.head<3>() - baseline_).norm() > config_.force_threshold_n ? above_ + 1 : 0;
+    return above_ >= config_.consecutive;
+  }
+
+ private:
+  ForceThresholdConfig config_;
+  Eigen::Vector3d baseline_ = Eigen::Vector3d::Zero();
+  int above_ = 0;
+};
+
+}  // namespace handover

@@ -1,0 +1,60 @@
+#include "controller/task/grasp_selector.h"
+
+#include <algorithm>
+
+namespace handover {
+
+void load(const YamlReader& r, GraspSelectionConfig& c) {
+  r.read("w_score", c.w_score, 0, 1e4);
+  r.read("min_score", c.min_score, 0, 1);
+  r.read("w_prev", c.w_prev, 0, 1e4);
+  r.read("w_home", c.w_home, 0, 1e4);
+  r.read("w_reach", c.w_reach, 0, 1e4);
+  r.read("reach_scale", c.reach_scale, 1e-6, 10);
+  r.read("min_reachability", c.min_reachability, -10, 10);
+  r.read("rotation_weight", c.rotation_weight, 0, 10);
+  r.finish();
+}
+
+GraspSelector::GraspSelector(const GraspSelectionConfig& config, const ReachabilityModel* reachability,
+                             const Pose& T_base_home_tcp)
+    : config_(config), reachability_(reachability), home_(T_base_home_tcp) {}
+
+std::vector<GraspSelector::Scored> GraspSelector::evaluate(const std::vector<GraspCandidate>& grasps) const {
+  const GraspSelectionConfig& c = config_;
+  std::vector<Scored> out;
+  for (const GraspCandidate& g : grasps) {
+    std::optional<Scored> best;
+    for (const Pose& T : {g.T_base_grasp, flippedGrasp(g.T_base_grasp)}) {
+      double cost = c.w_score * std::max(c.min_score - g.score, 0.0) + c.w_home * poseDistance(T, home_, c.rotation_weight);
+      if (previous_) cost += c.w_prev * poseDistance(T, previous_->T_base_grasp, c.rotation_weight);
+      if (reachability_) {
+        const double R = reachability_->score(T);
+        if (R < c.min_reachability) continue;
+        cost -= c.w_reach * R / c.reach_scale;
+      }
+      if (!best || cost < best->cost) best = Scored{{T, g.score, g.id}, cost};
+    }
+    if (best) out.push_back(*best);
+  }
+  // Ties broken by id, so the order never depends on the input's order.
+  std::sort(out.begin(), out.end(), [](const Scored& a, const Scored& b) {
+    return a.cost != b.cost ? a.cost < b.cost : a.grasp.id < b.grasp.id;
+  });
+  return out;
+}
+
+std::optional<GraspCandidate> GraspSelector::select(const std::vector<GraspCandidate>& grasps) {
+  const std::vector<Scored> scored = evaluate(grasps);
+  if (scored.empty()) return std::nullopt;
+  previous_ = scored.front().grasp;
+  return previous_;
+}
+
+std::vector<GraspCandidate> GraspSelector::ranked(const std::vector<GraspCandidate>& grasps) const {
+  std::vector<GraspCandidate> out;
+  for (const Scored& s : evaluate(grasps)) out.push_back(s.grasp);
+  return out;
+}
+
+}  // namespace handover

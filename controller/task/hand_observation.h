@@ -1,0 +1,19 @@
+#pragma once
+// The human hand as body tracking reports it (15 Hz in the paper), in the robot base frame.
+#include "controller/common/types.h"
+
+namespace handover {
+
+struct HandObservation {
+  double time = -1;  // s, when the image was taken; < 0: nothing observed yet
+  bool tracked = false;
+  Eigen::Vector3d p_base_hand = Eigen::Vector3d::Zero();  // palm centre
+};
+
+class HandTracker {
+ public:
+  virtual ~HandTracker() = default;
+  virtual HandObservation observe(double t) = 0;
+};
+
+}  // namespace handover

@@ -1,0 +1,230 @@
+#include "controller/task/task_state_machine.h"
+
+#include <cmath>
+
+namespace handover {
+namespace {
+constexpr double kDegToRad = 3.14159265358979323846 / 180;
+}
+
+const char* taskStateName(TaskState s) {
+  switch (s) {
+    case TaskState::kWait: return "wait";
+    case TaskState::kApproach: return "approach";
+    case TaskState::kGraspForward: return "grasp_forward";
+    case TaskState::kGraspClose: return "grasp_close";
+    case TaskState::kGraspRetreat: return "grasp_retreat";
+    case TaskState::kDropToPlace: return "drop_to_place";
+    case TaskState::kDropOpen: return "drop_open";
+    case TaskState::kDropHome: return "drop_home";
+    case TaskState::kDone: return "done";
+  }
+  return "?";
+}
+
+void load(const YamlReader& r, TaskConfig& c) {
+  r.read("standoff_m", c.standoff_m, 0.02, 0.5);
+  r.read("workspace_min", c.workspace_min);
+  r.read("workspace_max", c.workspace_max);
+  r.read("still_radius", c.still_radius, 0.001, 0.5);
+  r.read("still_time", c.still_time, 0, 10);
+  r.read("hand_lost_s", c.hand_lost_s, 0.01, 10);
+  r.read("standoff_position", c.standoff_position, 0.001, 0.2);
+  r.read("standoff_angle_deg", c.standoff_angle_deg, 0.1, 90);
+  r.read("grasp_position", c.grasp_position, 0.001, 0.1);
+  r.read("grasp_angle_deg", c.grasp_angle_deg, 0.1, 90);
+  r.read("line_speed", c.line_speed, 0.01, 1);
+  r.read("close_speed", c.close_speed, 0.01, 0.2);
+  r.read("close_force", c.close_force, 1, 100);
+  r.read("hold_after_close_s", c.hold_after_close_s, 0, 5);
+  r.read("missed_width", c.missed_width, 0, 0.08);
+  r.read("max_goal_set", c.max_goal_set, 1, 64);
+  r.read("goal_set_separation", c.goal_set_separation, 0, 1);
+  r.read("place_position", c.place_position);
+  r.read("joint_goal_tolerance", c.joint_goal_tolerance, 1e-4, 1);
+  r.read("open_width", c.open_width, 0.01, 0.08);
+  r.finish();
+  if ((c.workspace_min.array() >= c.workspace_max.array()).any()) r.fail("workspace_min", "must be below workspace_max");
+}
+
+TaskStateMachine::TaskStateMachine(const TaskConfig& config, GraspSelector& selector, ContactDetector& contact,
+                                   Gripper& gripper, const Vec7& q_home, const Vec7& q_place)
+    : config_(config), selector_(selector), contact_(contact), gripper_(gripper), q_home_(q_home), q_place_(q_place) {}
+
+void TaskStateMachine::enter(TaskState s, double t) {
+  log_ += std::to_string(t).substr(0, 6) + " " + taskStateName(s) + "\n";
+  state_ = s;
+  entered_at_ = t;
+}
+
+bool TaskStateMachine::reached(const Pose& T, const Pose& goal, double position, double angle_deg) const {
+  return (T.translation() - goal.translation()).norm() < position &&
+         Eigen::AngleAxisd(T.linear().transpose() * goal.linear()).angle() < angle_deg * kDegToRad;
+}
+
+void TaskStateMachine::onHand(const HandObservation& hand) {
+  if (hand.time <= hand_.time) return;
+  hand_ = hand;
+  const bool inside = hand.tracked && (hand.p_base_hand.array() >= config_.workspace_min.array()).all() &&
+                      (hand.p_base_hand.array() <= config_.workspace_max.array()).all();
+  if (!inside) {
+    recent_.clear();
+    still_since_ = -1;
+    return;
+  }
+  recent_.push_back(hand);
+  // Still since the oldest observation that, with all later ones, lies within still_radius of this one.
+  still_since_ = hand.time;
+  for (auto it = recent_.rbegin(); it != recent_.rend(); ++it) {
+    if ((it->p_base_hand - hand.p_base_hand).norm() > config_.still_radius) break;
+    still_since_ = it->time;
+  }
+  while (recent_.size() > 1 && recent_.front().time < still_since_) recent_.pop_front();
+}
+
+bool TaskStateMachine::handPresented(double t) const {
+  return !recent_.empty() && hand_.time - still_since_ >= config_.still_time && t - hand_.time < config_.hand_lost_s;
+}
+
+void TaskStateMachine::onGrasps(double t, const std::vector<GraspCandidate>& grasps) {
+  grasps_time_ = t;
+  if (state_ != TaskState::kWait && state_ != TaskState::kApproach) return;  // Grasp is blocking
+  if (config_.goal_set) {
+    ranked_.clear();
+    for (const GraspCandidate& g : selector_.ranked(grasps)) {
+      if (static_cast<int>(ranked_.size()) >= config_.max_goal_set) break;
+      bool distinct = true;
+      for (const GraspCandidate& kept : ranked_)
+        distinct = distinct && (g.T_base_grasp.translation() - kept.T_base_grasp.translation()).norm() >= config_.goal_set_separation;
+      if (distinct) ranked_.push_back(g);
+    }
+    target_ = ranked_.empty() ? std::nullopt : std::optional<GraspCandidate>(ranked_.front());
+  } else {
+    target_ = selector_.select(grasps);
+  }
+  if (target_) no_grasp_since_ = -1;
+  else if (no_grasp_since_ < 0) no_grasp_since_ = t;
+}
+
+double TaskStateMachine::presentedWithoutGrasp(double t) const {
+  return handPresented(t) && no_grasp_since_ >= 0 ? t - no_grasp_since_ : 0.0;
+}
+
+MotionRequest TaskStateMachine::update(const RobotState& robot) {
+  const double t = robot.time;
+  const Pose& T = robot.O_T_EE;
+  MotionRequest m;
+  auto jointGoal = [&](const Vec7& q) {
+    m.kind = MotionRequest::Kind::kJointGoal;
+    m.q_goal = q;
+    return (robot.q - q).cwiseAbs().maxCoeff() < config_.joint_goal_tolerance &&
+           robot.dq.cwiseAbs().maxCoeff() < 0.05;
+  };
+  auto line = [&](const Pose& goal) {
+    m.kind = MotionRequest::Kind::kLine;
+    m.tcp_goals = {goal};
+    m.avoid_hand = false;
+  };
+
+  switch (state_) {
+    case TaskState::kWait:
+      jointGoal(q_home_);
+      if (handPresented(t) && target_) {
+        if (times_.approach_started < 0) times_.approach_started = t;
+        enter(TaskState::kApproach, t);
+      }
+      break;
+
+    case TaskState::kApproach: {
+      const bool inside = hand_.tracked && (hand_.p_base_hand.array() >= config_.workspace_min.array()).all() &&
+                          (hand_.p_base_hand.array() <= config_.workspace_max.array()).all();
+      if (!inside || t - hand_.time > config_.hand_lost_s) {
+        enter(TaskState::kWait, t);
+        jointGoal(q_home_);
+        break;
+      }
+      if (!target_) break;  // hold until grasps come back
+      m.kind = MotionRequest::Kind::kPoseGoals;
+      std::vector<GraspCandidate> goals{*target_};
+      if (config_.goal_set) {
+        // Both flips of each grasp: the same grasp for a parallel gripper, so the MPC may take either.
+        goals.clear();
+        for (const GraspCandidate& g : ranked_) {
+          goals.push_back(g);
+          goals.push_back({flippedGrasp(g.T_base_grasp), g.score, g.id});
+        }
+      }
+      const GraspCandidate* reached_grasp = nullptr;
+      for (const GraspCandidate& g : goals) {
+        const Pose standoff = standoffPose(g.T_base_grasp, config_.standoff_m);
+        m.tcp_goals.push_back(standoff);
+        if (!reached_grasp && reached(T, standoff, config_.standoff_position, config_.standoff_angle_deg)) reached_grasp = &g;
+      }
+      if (reached_grasp) {
+        target_ = *reached_grasp;
+        grasp_pose_ = reached_grasp->T_base_grasp;
+        standoff_pose_ = standoffPose(grasp_pose_, config_.standoff_m);
+        ++attempts_;
+        times_.standoff_reached = t;
+        contact_.reset(robot);
+        enter(TaskState::kGraspForward, t);
+      }
+      break;
+    }
+
+    case TaskState::kGraspForward:
+      line(grasp_pose_);
+      if (contact_.update(robot) || reached(T, grasp_pose_, config_.grasp_position, config_.grasp_angle_deg)) {
+        gripper_.grasp(0.0, config_.close_speed, config_.close_force, 0.0, config_.open_width);
+        times_.closing_started = t;
+        enter(TaskState::kGraspClose, t);
+        m.kind = MotionRequest::Kind::kHold;
+      }
+      break;
+
+    case TaskState::kGraspClose:
+      if (!gripper_.readOnce().busy && t - entered_at_ >= config_.hold_after_close_s) enter(TaskState::kGraspRetreat, t);
+      break;
+
+    case TaskState::kGraspRetreat:
+      line(standoff_pose_);
+      if (reached(T, standoff_pose_, config_.standoff_position, config_.standoff_angle_deg)) {
+        if (gripper_.readOnce().width < config_.missed_width) {
+          gripper_.move(config_.open_width, config_.close_speed);
+          target_.reset();
+          enter(TaskState::kApproach, t);
+        } else {
+          times_.retreat_done = t;
+          enter(TaskState::kDropToPlace, t);
+        }
+      }
+      break;
+
+    case TaskState::kDropToPlace:
+      if (jointGoal(q_place_)) {
+        gripper_.move(config_.open_width, config_.close_speed);
+        times_.placed = t;
+        enter(TaskState::kDropOpen, t);
+        m.kind = MotionRequest::Kind::kHold;
+      }
+      break;
+
+    case TaskState::kDropOpen:
+      if (!gripper_.readOnce().busy) enter(TaskState::kDropHome, t);
+      break;
+
+    case TaskState::kDropHome:
+      if (jointGoal(q_home_)) {
+        times_.done = t;
+        enter(TaskState::kDone, t);
+      }
+      break;
+
+    case TaskState::kDone:
+      jointGoal(q_home_);
+      break;
+  }
+  return m;
+}
+
+}  // namespace handover

@@ -1,0 +1,121 @@
+#pragma once
+// The paper's task model (section "Task Model"): Wait, Approach, Grasp (blocking), Drop.
+//
+// Wait:     at home until a hand is tracked inside the workspace, nearly still, with grasps on its object.
+// Approach: toward the standoff 15 cm back from the selected grasp along its approach axis, re-targeted
+//           whenever grasps update (or toward all standoffs at once, for the goal-set method). Back to
+//           Wait if the hand leaves the workspace or is lost.
+// Grasp:    blocking: a straight line forward to the grasp, stopped early by the contact detector; close
+//           the gripper; pause; a straight line back to the standoff. Fingers closer than missed_width
+//           mean a missed grasp: open and Approach again.
+// Drop:     joint-space goal to the place configuration, open the gripper, home; then Done.
+//
+// It reads the robot through RobotState and the gripper through the Gripper interface, and says how to
+// move through a MotionRequest; the caller's motion policy (MPC or the reactive baseline) executes it.
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controller/common/yaml_reader.h"
+#include "controller/robot/gripper.h"
+#include "controller/robot/robot_state.h"
+#include "controller/task/contact_detector.h"
+#include "controller/task/grasp_selector.h"
+#include "controller/task/hand_observation.h"
+
+namespace handover {
+
+enum class TaskState { kWait, kApproach, kGraspForward, kGraspClose, kGraspRetreat, kDropToPlace, kDropOpen, kDropHome, kDone };
+const char* taskStateName(TaskState s);
+
+struct TaskConfig {
+  double standoff_m = 0.15;
+  Eigen::Vector3d workspace_min{0.15, -0.65, 0.02};  // where a presented hand counts (base frame, m)
+  Eigen::Vector3d workspace_max{0.85, 0.65, 0.80};
+  double still_radius = 0.03;       // m: the hand counts as still while it stays this close ...
+  double still_time = 0.3;          // s ... for this long (robust to tracking noise, unlike a speed)
+  double hand_lost_s = 0.5;         // s without tracking before Approach gives up
+  double standoff_position = 0.03;  // m and deg: the standoff counts as reached
+  double standoff_angle_deg = 15;
+  double grasp_position = 0.008;    // m and deg: the grasp pose counts as reached
+  double grasp_angle_deg = 6;
+  double line_speed = 0.12;         // m/s along the straight lines of Grasp
+  double close_speed = 0.1, close_force = 40;  // m/s, N
+  double hold_after_close_s = 0.2;  // the human lets go 0.1 s after both fingers touch
+  double missed_width = 0.004;      // m
+  bool goal_set = false;            // approach all standoffs at once (mpc-goalset)
+  int max_goal_set = 8;
+  // Goal-set grasps closer than this (m) to a better one are dropped: MPPI's weighted mean of particles
+  // heading for two near-equal goals lands between them. Each kept grasp enters with both its flips.
+  double goal_set_separation = 0.06;
+  Eigen::Vector3d place_position{0.30, -0.45, 0.30};  // TCP, pointing down, above the table beside the robot
+  double joint_goal_tolerance = 0.06;  // rad, max over joints
+  double open_width = 0.08;
+};
+void load(const YamlReader& r, TaskConfig& c);
+
+// What the arm should do now.
+struct MotionRequest {
+  enum class Kind { kHold, kJointGoal, kPoseGoals, kLine } kind = Kind::kHold;
+  std::vector<Pose> tcp_goals;  // kPoseGoals (one, or the goal set), kLine (the line's end)
+  Vec7 q_goal = Vec7::Zero();   // kJointGoal
+  bool avoid_hand = true;       // the hand and occlusion costs apply (not while grasping)
+};
+
+struct TaskTimes {             // s of robot time when each first happened, -1 if not yet
+  double approach_started = -1;
+  double standoff_reached = -1;      // the latest attempt's
+  double closing_started = -1;       // the latest attempt's
+  double retreat_done = -1;          // holding the object, back at the standoff
+  double placed = -1;                // the gripper starts opening at the place pose
+  double done = -1;
+};
+
+class TaskStateMachine {
+ public:
+  // Home and place configurations are given in joint space (place: q for place_position, by IK).
+  TaskStateMachine(const TaskConfig& config, GraspSelector& selector, ContactDetector& contact, Gripper& gripper,
+                   const Vec7& q_home, const Vec7& q_place);
+
+  // New grasps from the grasp source (5 Hz); selection happens here.
+  void onGrasps(double t, const std::vector<GraspCandidate>& grasps);
+  void onHand(const HandObservation& hand);
+  // One robot period: returns the motion for this period.
+  MotionRequest update(const RobotState& robot);
+
+  TaskState state() const { return state_; }
+  int graspAttempts() const { return attempts_; }
+  const TaskTimes& times() const { return times_; }
+  const std::optional<GraspCandidate>& target() const { return target_; }
+  // Seconds the hand has been presented (still, in the workspace) with no usable grasp; 0 otherwise.
+  double presentedWithoutGrasp(double t) const;
+  const std::string& log() const { return log_; }
+
+ private:
+  void enter(TaskState s, double t);
+  bool handPresented(double t) const;
+  bool reached(const Pose& T, const Pose& goal, double position, double angle_deg) const;
+
+  TaskConfig config_;
+  GraspSelector& selector_;
+  ContactDetector& contact_;
+  Gripper& gripper_;
+  Vec7 q_home_, q_place_;
+
+  TaskState state_ = TaskState::kWait;
+  double entered_at_ = 0;
+  int attempts_ = 0;
+  TaskTimes times_;
+  std::string log_;
+
+  HandObservation hand_;
+  std::deque<HandObservation> recent_;  // tracked, inside the workspace, newest last
+  double still_since_ = -1;
+  std::vector<GraspCandidate> ranked_;          // latest usable grasps, best first
+  std::optional<GraspCandidate> target_;        // the grasp being approached or executed
+  double grasps_time_ = -1, no_grasp_since_ = -1;
+  Pose grasp_pose_, standoff_pose_;             // frozen for the blocking Grasp
+};
+
+}  // namespace handover

@@ -1,0 +1,98 @@
+// Whole handover episodes: each method hands over on an easy scenario; the failure modes are named as
+// the benchmark counts them; the same scenario, method and seed give the same episode.json.
+#include <gtest/gtest.h>
+
+#include "benchmarks/episode/episode_json.h"
+#include "benchmarks/episode/methods.h"
+#include "controller/common/input_error.h"
+
+namespace handover {
+namespace {
+
+const std::string kScenes = HANDOVER_TEST_SCENES_DIR;
+
+Scenario scenario(const std::string& yaml) { return loadScenarioText(yaml, "episode test", kScenes); }
+
+const char* kEasy = "object: cracker_box\nholding: bottom\nlocation: center\nseed: 3\n";
+
+class EveryMethod : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryMethod, SucceedsOnAnEasyCentreHandover) {
+  EpisodeConfig config;
+  config.time_limit_s = 20;
+  const EpisodeResult r = runEpisode(scenario(kEasy), GetParam(), 1, config);
+  EXPECT_TRUE(r.success) << summaryLine(r) << "\n" << r.task_log;
+  EXPECT_TRUE(r.failure.empty());
+  EXPECT_GE(r.grasp_attempts, 1);
+  EXPECT_GT(r.approach_time_s, 0.5);
+  EXPECT_GT(r.total_time_s, r.approach_time_s);
+  EXPECT_LT(r.total_time_s, 15);
+  EXPECT_GT(r.min_hand_distance_m, 0.0);
+  EXPECT_EQ(r.rejected_commands, 0);
+  EXPECT_GT(r.tcp_speed.max, 0.05);
+  EXPECT_LT(r.tcp_speed.max, 1.7);  // Franka's Cartesian limit
+  EXPECT_GE(r.tcp_jerk.p95, r.tcp_jerk.median);
+  bool released = false, held = false;
+  for (const HandoverEvent& e : r.events) {
+    released = released || e.type == HandoverEventType::kHumanReleased;
+    held = held || e.type == HandoverEventType::kObjectHeldByRobot;
+  }
+  EXPECT_TRUE(released && held);
+  std::printf("%s\n", summaryLine(r).c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod, ::testing::Values("mpc", "mpc-r", "mpc-goalset", "yang2021", "yang2021-r"));
+
+TEST(EpisodeFailures, AWithdrawingHumanGivesTimeout) {
+  EpisodeConfig config;
+  config.time_limit_s = 8;
+  const EpisodeResult r =
+      runEpisode(scenario(std::string(kEasy) + "withdraw: {at_s: 2.2, duration_s: 0.8}\n"), "yang2021", 1, config);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.failure, "timeout") << r.task_log;
+  EXPECT_NEAR(r.sim_time_s, 8, 0.01);
+}
+
+TEST(EpisodeFailures, TheHumanTouchingTheRobotGivesHandContact) {
+  // The human's hand comes to rest where the gripper waits at home: its fingers run into it.
+  EpisodeConfig config;
+  config.time_limit_s = 8;
+  const EpisodeResult r = runEpisode(
+      scenario("object: cracker_box\nholding: bottom\nhand_position: [0.40, 0.0, 0.48]\nseed: 3\n"), "mpc", 1, config);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.failure, "hand_contact") << r.task_log;
+  ASSERT_FALSE(r.events.empty());
+  EXPECT_EQ(r.events.front().type, HandoverEventType::kRobotHumanContact);
+}
+
+TEST(EpisodeFailures, LettingGoBeforeTheGripperClosesGivesObjectDrop) {
+  EpisodeConfig config;
+  config.time_limit_s = 8;
+  const EpisodeResult r = runEpisode(scenario(std::string(kEasy) + "let_go_at_s: 2.5\n"), "yang2021", 1, config);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.failure, "object_drop") << r.task_log;
+  EXPECT_LT(r.sim_time_s, 4.0);
+}
+
+TEST(Episode, SameScenarioMethodAndSeedGiveTheSameEpisodeJson) {
+  EpisodeConfig config;
+  config.time_limit_s = 12;
+  const Scenario s = scenario("object: pepper_bottle\nholding: lying\nlocation: left\nseed: 5\n");
+  const std::string a = toJson(runEpisode(s, "mpc", 2, config), false).dump();
+  const std::string b = toJson(runEpisode(s, "mpc", 2, config), false).dump();
+  EXPECT_EQ(a, b);
+  const std::string c = toJson(runEpisode(s, "mpc", 3, config), false).dump();
+  EXPECT_NE(a, c) << "the seed changes the episode";
+}
+
+TEST(Episode, UnknownMethodIsAnInputError) {
+  EXPECT_THROW(runEpisode(scenario(kEasy), "rrt", 1, EpisodeConfig{}), InputError);
+  try {
+    methodByName("mpc_r");
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mpc, mpc-r, mpc-goalset, yang2021, yang2021-r"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace handover

@@ -1,0 +1,166 @@
+// The task state machine on the mock robot with the reactive policy: Wait until a still hand with
+// grasps is in the workspace, Approach the standoff, the blocking Grasp (early close on contact, missed
+// grasps retried), Drop and home.
+#include <gtest/gtest.h>
+
+#include "controller/baseline/reactive_policy.h"
+#include "controller/kinematics/inverse_kinematics.h"
+#include "controller/robot/mock_robot.h"
+#include "controller/robot/panda_constants.h"
+#include "controller/common/input_error.h"
+#include "controller/task/task_state_machine.h"
+
+namespace handover {
+namespace {
+
+const std::string kScenes = HANDOVER_TEST_SCENES_DIR;
+
+// A pointing-down grasp in front of the robot, and a rig that runs the loop at 1 kHz.
+GraspCandidate graspAt(const Eigen::Vector3d& p) {
+  GraspCandidate g;
+  g.T_base_grasp.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  g.T_base_grasp.translation() = p;
+  g.score = 0.9;
+  g.id = 7;
+  return g;
+}
+
+struct Rig {
+  Rig()
+      : chain(KinematicChain::fromUrdfFile(kScenes + "/panda/panda.urdf")),
+        robot(chain, pandaHome()),
+        selector({}, nullptr, chain.tipPose(pandaHome())),
+        policy(chain, {}, pandaHome(), robot.period()) {
+    Pose place = Pose::Identity();
+    place.linear() = graspAt({0, 0, 0}).T_base_grasp.linear();
+    place.translation() = config.place_position;
+    q_place = solveIk(chain, place, pandaHome()).q;
+    fsm = std::make_unique<TaskStateMachine>(config, selector, contact, robot, pandaHome(), q_place);
+    robot.configure();
+    robot.activate();
+    robot.read(state);
+    policy.reset(state);
+  }
+  // Runs until `until` says stop or `seconds` pass; the hand is observed at 15 Hz, grasps at 5 Hz.
+  template <typename Until>
+  void run(double seconds, Until until) {
+    for (int k = 0; k * robot.period() < seconds; ++k, ++tick) {
+      robot.read(state);
+      state.O_F_ext_hat_K.head<3>() = external_force;
+      if (tick % 67 == 0 && hand) fsm->onHand({state.time, true, *hand});
+      if (tick % 200 == 0) fsm->onGrasps(state.time, grasps);
+      const MotionRequest m = fsm->update(state);
+      ASSERT_EQ(robot.write(policy.update(state, m, {})), ReturnType::kOk) << robot.lastError();
+      if (until()) return;
+    }
+  }
+
+  TaskConfig config;
+  KinematicChain chain;
+  MockRobot robot;
+  GraspSelector selector;
+  ForceThresholdContact contact;
+  ReactivePolicy policy;
+  Vec7 q_place;
+  std::unique_ptr<TaskStateMachine> fsm;
+  RobotState state;
+  long tick = 0;
+  std::optional<Eigen::Vector3d> hand;
+  std::vector<GraspCandidate> grasps;
+  Eigen::Vector3d external_force = Eigen::Vector3d::Zero();
+};
+
+TEST(TaskStateMachine, WaitsForAStillHandWithGraspsInTheWorkspace) {
+  Rig rig;
+  rig.run(1.0, [] { return false; });
+  EXPECT_EQ(rig.fsm->state(), TaskState::kWait) << "no hand";
+  rig.hand = Eigen::Vector3d(1.2, 0, 0.3);  // outside the workspace
+  rig.grasps = {graspAt({0.55, 0, 0.3})};
+  rig.run(1.0, [] { return false; });
+  EXPECT_EQ(rig.fsm->state(), TaskState::kWait) << "hand outside the workspace";
+  rig.hand = Eigen::Vector3d(0.6, 0, 0.3);
+  rig.grasps.clear();
+  rig.run(1.0, [] { return false; });
+  EXPECT_EQ(rig.fsm->state(), TaskState::kWait) << "no grasps";
+  EXPECT_GT(rig.fsm->presentedWithoutGrasp(rig.state.time), 0.4);
+  rig.grasps = {graspAt({0.55, 0, 0.3})};
+  rig.run(1.0, [&] { return rig.fsm->state() != TaskState::kWait; });
+  EXPECT_EQ(rig.fsm->state(), TaskState::kApproach);
+  EXPECT_GT(rig.fsm->times().approach_started, 2.99) << "only once grasps came";
+}
+
+TEST(TaskStateMachine, HandsOverFromApproachThroughGraspAndDropToHome) {
+  Rig rig;
+  rig.robot.setObjectWidth(0.05);
+  rig.hand = Eigen::Vector3d(0.6, 0.05, 0.22);
+  const GraspCandidate g = graspAt({0.55, 0.05, 0.30});
+  rig.grasps = {g};
+  rig.run(30, [&] { return rig.fsm->state() == TaskState::kDone; });
+  ASSERT_EQ(rig.fsm->state(), TaskState::kDone) << rig.fsm->log();
+  const TaskTimes& t = rig.fsm->times();
+  EXPECT_LT(t.approach_started, t.standoff_reached);
+  EXPECT_LT(t.standoff_reached, t.closing_started);
+  EXPECT_LT(t.closing_started, t.retreat_done);
+  EXPECT_LT(t.retreat_done, t.placed);
+  EXPECT_LT(t.placed, t.done);
+  EXPECT_EQ(rig.fsm->graspAttempts(), 1);
+  EXPECT_LT((rig.state.q - pandaHome()).cwiseAbs().maxCoeff(), rig.config.joint_goal_tolerance);
+  std::printf("%s", rig.fsm->log().c_str());
+}
+
+TEST(TaskStateMachine, ClosesAtTheGraspPoseAndRetriesAMissedGrasp) {
+  Rig rig;
+  rig.robot.setObjectWidth(-1);  // nothing between the fingers: they close fully
+  rig.hand = Eigen::Vector3d(0.6, 0.05, 0.22);
+  const GraspCandidate g = graspAt({0.55, 0.05, 0.30});
+  rig.grasps = {g};
+  Pose at_close = Pose::Identity();
+  rig.run(20, [&] {
+    if (rig.fsm->state() == TaskState::kGraspClose && at_close.translation().isZero()) at_close = rig.state.O_T_EE;
+    return rig.fsm->graspAttempts() == 2;
+  });
+  EXPECT_EQ(rig.fsm->graspAttempts(), 2) << rig.fsm->log();
+  EXPECT_LT((at_close.translation() - g.T_base_grasp.translation()).norm(), rig.config.grasp_position + 0.002);
+  EXPECT_NE(rig.fsm->log().find("grasp_retreat"), std::string::npos);
+  EXPECT_EQ(rig.fsm->state(), TaskState::kGraspForward) << "after a miss it approached and went in again";
+}
+
+TEST(TaskStateMachine, ContactClosesTheGripperEarly) {
+  Rig rig;
+  rig.robot.setObjectWidth(0.05);
+  rig.hand = Eigen::Vector3d(0.6, 0.05, 0.22);
+  const GraspCandidate g = graspAt({0.55, 0.05, 0.30});
+  rig.grasps = {g};
+  rig.run(20, [&] { return rig.fsm->state() == TaskState::kGraspForward; });
+  ASSERT_EQ(rig.fsm->state(), TaskState::kGraspForward);
+  rig.run(0.3, [] { return false; });  // on the way in
+  EXPECT_EQ(rig.fsm->state(), TaskState::kGraspForward);
+  rig.external_force = Eigen::Vector3d(0, 0, 8);  // the human pushes the object into the hand
+  rig.run(0.1, [&] { return rig.fsm->state() == TaskState::kGraspClose; });
+  EXPECT_EQ(rig.fsm->state(), TaskState::kGraspClose);
+  EXPECT_GT((rig.state.O_T_EE.translation() - g.T_base_grasp.translation()).norm(), 0.05) << "closed before the grasp pose";
+}
+
+TEST(TaskStateMachine, GoesBackToWaitWhenTheHandLeaves) {
+  Rig rig;
+  rig.hand = Eigen::Vector3d(0.6, 0.05, 0.22);
+  rig.grasps = {graspAt({0.55, 0.05, 0.30})};
+  rig.run(5, [&] { return rig.fsm->state() == TaskState::kApproach; });
+  ASSERT_EQ(rig.fsm->state(), TaskState::kApproach);
+  rig.hand = Eigen::Vector3d(1.2, -0.2, 0.3);
+  rig.run(0.5, [&] { return rig.fsm->state() == TaskState::kWait; });
+  EXPECT_EQ(rig.fsm->state(), TaskState::kWait);
+}
+
+TEST(TaskStateMachine, ConfigErrorsNameTheKey) {
+  TaskConfig c;
+  EXPECT_THROW(load(YamlReader::fromString("standoff_m: 2\n", "task.yaml"), c), InputError);
+  EXPECT_THROW(load(YamlReader::fromString("standof_m: 0.1\n", "task.yaml"), c), InputError);
+  EXPECT_THROW(load(YamlReader::fromString("workspace_min: [1, 1, 1]\nworkspace_max: [0, 0, 0]\n", "task.yaml"), c), InputError);
+  TaskConfig fresh;
+  load(YamlReader::fromString("standoff_m: 0.12\n", "task.yaml"), fresh);
+  EXPECT_EQ(fresh.standoff_m, 0.12);
+}
+
+}  // namespace
+}  // namespace handover
