@@ -80,6 +80,15 @@ TEST_F(MppiTest, RolloutKinematicsMatchTheUrdfChain) {
   EXPECT_LT(max_err_f, 2e-5);  // float lanes, polynomial sin/cos
 }
 
+TEST(SimdTest, TransposeMovesLaneCOfRowRToLaneROfRowC) {
+  simd::vf m[simd::kLanes];
+  for (int r = 0; r < simd::kLanes; ++r)
+    for (int c = 0; c < simd::kLanes; ++c) m[r][c] = static_cast<float>(100 * r + c);
+  simd::transpose(m);
+  for (int r = 0; r < simd::kLanes; ++r)
+    for (int c = 0; c < simd::kLanes; ++c) EXPECT_EQ(m[r][c], static_cast<float>(100 * c + r)) << r << ", " << c;
+}
+
 TEST_F(MppiTest, SimdCostsMatchTheDoubleReferenceTermByTerm) {
   // Wild particles near obstacles and limits, so that every term has something to say.
   MppiConfig config;

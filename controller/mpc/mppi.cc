@@ -39,10 +39,12 @@ Mppi::Mppi(const KinematicChain& chain, const CollisionModel& collision, const M
   }
   if (config.threads < 1) throw std::invalid_argument("Mppi: threads must be at least 1");
   workers_.resize(config.threads);
-  for (Worker& w : workers_) {
-    w.step = std::make_unique<StepKinematics<simd::vf>>();
-    w.noise.assign(static_cast<size_t>(H) * kDof, simd::vf{});
-  }
+  for (Worker& w : workers_) w.step = std::make_unique<StepKinematics<simd::vf>>();
+  zeros_.assign(static_cast<size_t>(H) * kDof, 0.0f);
+  mean_f_.assign(static_cast<size_t>(H) * kDof, 0.0f);
+  limit_f_.resize(static_cast<size_t>(H) * kDof);
+  for (int t = 0; t < H; ++t)
+    for (int j = 0; j < kDof; ++j) limit_f_[static_cast<size_t>(t) * kDof + j] = static_cast<float>(acc_limit_[j]);
   if (config.threads > 1) threads_ = std::make_unique<WorkerPool>(config.threads);
   rng_.seed(config.seed);
   drawNoise();
@@ -67,7 +69,7 @@ void Mppi::drawNoise() {
       for (int j = 0; j < kDof; ++j) {
         for (double& v : knots) v = normal(rng_);
         const std::vector<double> curve = smoothCurve(knots, H);
-        for (int t = 0; t < H; ++t) pool_[(static_cast<size_t>(s) * kDof + j) * H + t] = static_cast<float>(curve[t]);
+        for (int t = 0; t < H; ++t) pool_[(static_cast<size_t>(s) * H + t) * kDof + j] = static_cast<float>(curve[t]);
       }
   }
   std::uniform_int_distribution<int> pick(0, pool_size_ - 1);
@@ -87,39 +89,58 @@ void Mppi::shift() {
   best_.back() = best_[best_.size() - 2];
 }
 
+// Brings block `b`'s noise sequences towards the core (locality as __builtin_prefetch's: 3 L1, 2 L2).
+void Mppi::prefetchBlock(int b, int locality) const {
+  const size_t bytes = static_cast<size_t>(kDof) * horizon() * sizeof(float);
+  for (int p = b * simd::kLanes; p < std::min((b + 1) * simd::kLanes, config_.particles); ++p) {
+    if (picks_[p] < 0) continue;
+    const char* at = reinterpret_cast<const char*>(&pool_[picks_[p] * bytes / sizeof(float)]);
+    for (size_t i = 0; i < bytes; i += 64) {
+      if (locality == 3) __builtin_prefetch(at + i, 0, 3);
+      else __builtin_prefetch(at + i, 0, 2);
+    }
+  }
+}
+
 // Block `b`'s action sequences: mean + its particles' pool noise, clamped (particle 1: the previous best;
-// the zero sequences: zero). The noise is gathered lane by lane into `noise` (L1-sized scratch) first:
-// the pool outgrows the L2 cache and is read at random, so a few sequences ahead are prefetched.
-void Mppi::sampleBlock(int b, std::vector<simd::vf>& noise) {
+// the zero sequences: zero). Each particle's sequence is one row of kLanes x (steps x joints) floats;
+// transposed kLanes columns at a time in registers, it becomes the lanes. The pool outgrows the L2 cache
+// and is read at random: the next block's sequences are prefetched while this block rolls out.
+void Mppi::sampleBlock(int b) {
   using simd::kLanes;
-  const int H = horizon();
-  const size_t sequence = static_cast<size_t>(kDof) * H;
-  simd::lane_float* out = reinterpret_cast<simd::lane_float*>(noise.data());
-  auto prefetch = [&](int p) {
-    if (p >= config_.particles || picks_[p] < 0) return;
-    const char* at = reinterpret_cast<const char*>(&pool_[picks_[p] * sequence]);
-    for (size_t i = 0; i < sequence * sizeof(float); i += 64) __builtin_prefetch(at + i);
-  };
-  constexpr int kAhead = 4;
-  for (int l = 0; l < std::min(kAhead, kLanes); ++l) prefetch(b * kLanes + l);
+  using simd::vf;
+  const int n = horizon() * kDof;
+  const float* rows[kLanes];
   for (int l = 0; l < kLanes; ++l) {
     const int p = b * kLanes + l;
-    prefetch(p + kAhead);
-    if (p >= config_.particles || picks_[p] < 0) {
-      for (size_t i = 0; i < sequence; ++i) out[i * kLanes + l] = 0.0f;
-      continue;
-    }
-    const float* curve = &pool_[picks_[p] * sequence];  // [joint][step]
-    for (int j = 0; j < kDof; ++j)
-      for (int t = 0; t < H; ++t) out[(static_cast<size_t>(t) * kDof + j) * kLanes + l] = curve[j * H + t];
+    rows[l] = p >= config_.particles || picks_[p] < 0 ? zeros_.data() : &pool_[static_cast<size_t>(picks_[p]) * n];
   }
-  simd::vf* actions = &actions_[index(b, 0, 0)];
-  for (int t = 0; t < H; ++t)
-    for (int j = 0; j < kDof; ++j) {
-      const float lim = static_cast<float>(acc_limit_[j]);
-      const simd::vf a = static_cast<float>(mean_[t][j]) + noise[static_cast<size_t>(t) * kDof + j];
-      actions[t * kDof + j] = simd::vmin(simd::vmax(a, simd::splat(-lim)), simd::splat(lim));
+  prefetchBlock(b, 3);
+  if (b + 1 < blocks_) prefetchBlock(b + 1, 2);
+  vf* actions = &actions_[index(b, 0, 0)];
+  auto columns = [&](int c) {  // columns c .. c + kLanes
+    vf m[kLanes];
+    for (int l = 0; l < kLanes; ++l) __builtin_memcpy(&m[l], rows[l] + c, sizeof(vf));
+    simd::transpose(m);
+    for (int i = 0; i < kLanes; ++i) {
+      const float lim = limit_f_[c + i];
+      actions[c + i] = simd::vmin(simd::vmax(mean_f_[c + i] + m[i], simd::splat(-lim)), simd::splat(lim));
     }
+  };
+  int c = 0;
+  for (; c + kLanes <= n; c += kLanes) columns(c);
+  if (c < n) {
+    if (n >= kLanes) {
+      columns(n - kLanes);  // the last columns again, overlapping: same values
+    } else {
+      for (int i = 0; i < n; ++i) {
+        vf noise;
+        for (int l = 0; l < kLanes; ++l) noise[l] = rows[l][i];
+        actions[i] = simd::vmin(simd::vmax(mean_f_[i] + noise, simd::splat(-limit_f_[i])), simd::splat(limit_f_[i]));
+      }
+    }
+  }
+  const int H = horizon();
   simd::lane_float* lanes = reinterpret_cast<simd::lane_float*>(actions);
   for (int p = std::max(b * kLanes, 1); p < std::min((b + 1) * kLanes, 2 + config_.zero_sequences); ++p)
     for (int t = 0; t < H; ++t)
@@ -168,12 +189,14 @@ void Mppi::rolloutBlock(int b, const Vec7& q0, const Vec7& dq0, StepKinematics<s
 void Mppi::iterate(const Vec7& q, const Vec7& dq, const MpcGoals& goals) {
   goals_f_.prepare(goals);
   if (config_.resample_noise) drawNoise();  // cheap after the first call: picks from the pool
+  for (int t = 0; t < horizon(); ++t)
+    for (int j = 0; j < kDof; ++j) mean_f_[static_cast<size_t>(t) * kDof + j] = static_cast<float>(mean_[t][j]);
   // Blocks are independent and each is computed the same way on any worker: the split changes no result.
   auto job = [&](int w) {
     Worker& worker = workers_[w];
     const int n = static_cast<int>(workers_.size());
     for (int b = blocks_ * w / n; b < blocks_ * (w + 1) / n; ++b) {
-      sampleBlock(b, worker.noise);
+      sampleBlock(b);
       rolloutBlock(b, q, dq, *worker.step);
     }
   };

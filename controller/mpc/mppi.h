@@ -48,14 +48,14 @@ class Mppi {
 
  private:
   size_t index(int block, int t, int j) const { return (static_cast<size_t>(block) * horizon() + t) * kDof + j; }
-  void sampleBlock(int b, std::vector<simd::vf>& noise);
+  void sampleBlock(int b);
+  void prefetchBlock(int b, int locality) const;
   void rolloutBlock(int b, const Vec7& q, const Vec7& dq, StepKinematics<simd::vf>& k, std::vector<simd::vf>* per_term = nullptr);
   void drawNoise();
 
   // Each worker's own buffers (DESIGN: read-only model, per-thread data).
   struct Worker {
     std::unique_ptr<StepKinematics<simd::vf>> step;
-    std::vector<simd::vf> noise;  // [step][joint]
   };
 
   MppiConfig config_;
@@ -70,8 +70,10 @@ class Mppi {
   std::vector<simd::vf> weighted_sum_;  // [step][joint], lanes summed at the end
   double best_cost_ = 0;
   std::mt19937_64 rng_;
-  std::vector<float> pool_;  // [sequence][joint][step]
+  std::vector<float> pool_;  // [sequence][step][joint]
   int pool_size_ = 0;
+  std::vector<float> zeros_;  // one all-zero sequence, for the particles without noise
+  std::vector<float> mean_f_, limit_f_;  // [step][joint]: this iteration's mean and the limits, in float
   std::vector<int> picks_;  // this iteration's pool sequence per particle (-1: no noise)
   PreparedGoals<float> goals_f_;
   std::vector<Worker> workers_;

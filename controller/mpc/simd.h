@@ -60,6 +60,26 @@ inline bool anyPositive(vf a) {
 #endif
 }
 
+// Transposes a kLanes x kLanes block in registers: lane c of m[r] goes to lane r of m[c]. Stage d swaps,
+// in every 2d x 2d block, the off-diagonal d x d blocks (one two-source shuffle per row and stage).
+inline void transpose(vf (&m)[kLanes]) {
+  vi iota;
+  for (int k = 0; k < kLanes; ++k) iota[k] = k;  // constant: folded into the shuffle masks
+#pragma GCC unroll 4
+  for (int d = kLanes / 2; d >= 1; d /= 2) {
+    const vi upper = (iota & d) != 0;
+    const vi lo_mask = upper ? iota + (kLanes - d) : iota;
+    const vi hi_mask = upper ? iota + kLanes : iota + d;
+#pragma GCC unroll 16
+    for (int i = 0; i < kLanes; ++i)
+      if (!(i & d)) {
+        const vf a = m[i], b = m[i + d];
+        m[i] = __builtin_shuffle(a, b, lo_mask);
+        m[i + d] = __builtin_shuffle(a, b, hi_mask);
+      }
+  }
+}
+
 // Sum over lanes, in double (a fixed order: the result does not depend on anything but the lanes).
 inline double sum(vf a) {
   double s = 0;
