@@ -30,23 +30,29 @@ V boxOutsideDistance2(const V p[3], const S c[3], const S h[3]) {
   return ox * ox + oy * oy + oz * oz;
 }
 
-// Squared distance from a point to the segment a-b.
-template <typename V, typename S>
-V segmentDistance2(const V p[3], const S a[3], const S b[3]) {
-  using simd::vmax;
-  using simd::vmin;
-  const S ab[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const S len2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
-  const V ax = p[0] - a[0], ay = p[1] - a[1], az = p[2] - a[2];
-  V t = (ax * ab[0] + ay * ab[1] + az * ab[2]) * (len2 > S(0) ? S(1) / len2 : S(0));
-  t = vmin(vmax(t, V{}), V{} + S(1));
-  const V x = ax - t * ab[0], y = ay - t * ab[1], z = az - t * ab[2];
-  return x * x + y * y + z * z;
-}
-
-template <typename V, typename S>
-V segmentDistance(const V p[3], const S a[3], const S b[3]) {
-  return simd::vsqrt(segmentDistance2(p, a, b));
-}
+// The segment a-b, its direction and inverse squared length computed once (the inner loops only project).
+template <typename S>
+struct Segment {
+  S a[3], ab[3], inv_len2;
+  Segment(const S from[3], const S to[3]) {
+    for (int r = 0; r < 3; ++r) {
+      a[r] = from[r];
+      ab[r] = to[r] - from[r];
+    }
+    const S len2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
+    inv_len2 = len2 > S(0) ? S(1) / len2 : S(0);
+  }
+  // Squared distance from a point to the segment.
+  template <typename V>
+  V distance2(const V p[3]) const {
+    using simd::vmax;
+    using simd::vmin;
+    const V ax = p[0] - a[0], ay = p[1] - a[1], az = p[2] - a[2];
+    V t = (ax * ab[0] + ay * ab[1] + az * ab[2]) * inv_len2;
+    t = vmin(vmax(t, V{}), V{} + S(1));
+    const V x = ax - t * ab[0], y = ay - t * ab[1], z = az - t * ab[2];
+    return x * x + y * y + z * z;
+  }
+};
 
 }  // namespace handover::geometry

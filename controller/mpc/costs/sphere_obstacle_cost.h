@@ -15,9 +15,10 @@ struct ObstacleCostConfig {
   double tcp_radius = -1.0;
 };
 
-// Shape provides active(g), distance(p, g): the signed distance from a point to its surface, and
-// anyCloser(p, reach, g): whether any lane's distance is below reach > 0, tested on squared distances
-// (no square root: the bounding-sphere test runs for every link and step).
+// Shape provides active(g); params(g): its parameters for this iteration as scalars (derived ones computed
+// once per call, held in registers); near2(p, P): the squared distance from a point to the shape's core
+// (point, segment, box) and size(P) its radius around that core, for the culling tests; distance(p, P)
+// the signed distance to its surface and distanceFromNear2(p, d2, P) the same from near2's value.
 template <typename Shape>
 class SphereObstacleCost final : public CostTermT<SphereObstacleCost<Shape>> {
  public:
@@ -27,19 +28,25 @@ class SphereObstacleCost final : public CostTermT<SphereObstacleCost<Shape>> {
   template <typename V, typename S>
   void eval(const StepKinematics<V>& k, const PreparedGoals<S>& g, V& cost) const {
     if (!shape_.active(g)) return;
+    const auto P = shape_.params(g);
     const S margin = static_cast<S>(c_.margin);
+    const S size = Shape::size(P);
     V sum = V{};
     const CollisionModel& cm = kin_.collision();
-    for (size_t l = 0; l < cm.links.size(); ++l) {
-      if (!shape_.anyCloser(k.bound[l], kin_.boundRadius<S>(static_cast<int>(l)) + margin, g)) continue;
-      kin_.needSpheres(k, static_cast<int>(l));
+    const int links = static_cast<int>(cm.links.size());
+    for (int l = 0; l < links; ++l) {
+      // On squared distances (no square root: this runs for every link and step).
+      const S bound = kin_.boundRadius<S>(l) + margin + size;
+      if (!simd::anyPositive(bound * bound - Shape::near2(k.bound[l], P))) continue;
+      kin_.needSpheres(k, l);
       for (int s = cm.links[l].first; s < cm.links[l].first + cm.links[l].count; ++s) {
         const S reach = kin_.radius<S>(s) + margin;
-        if (!shape_.anyCloser(k.sphere[s], reach, g)) continue;  // most spheres near an obstacle still miss it
-        sum = sum + simd::vmax(reach - shape_.distance(k.sphere[s], g), V{});
+        const V d2 = Shape::near2(k.sphere[s], P);
+        if (!simd::anyPositive((reach + size) * (reach + size) - d2)) continue;  // most spheres near an obstacle still miss it
+        sum = sum + simd::vmax(reach - Shape::distanceFromNear2(k.sphere[s], d2, P), V{});
       }
     }
-    if (c_.tcp_radius >= 0) sum = sum + simd::vmax(static_cast<S>(c_.tcp_radius) + margin - shape_.distance(k.tcp_p, g), V{});
+    if (c_.tcp_radius >= 0) sum = sum + simd::vmax(static_cast<S>(c_.tcp_radius) + margin - Shape::distance(k.tcp_p, P), V{});
     cost = cost + sum * static_cast<S>(c_.weight);
   }
 
@@ -51,44 +58,69 @@ class SphereObstacleCost final : public CostTermT<SphereObstacleCost<Shape>> {
 
 struct TableShape {
   template <typename S>
+  struct Params {
+    S c[3], h[3];
+  };
+  template <typename S>
   bool active(const PreparedGoals<S>& g) const { return g.has_table; }
-  template <typename V, typename S>
-  V distance(const V p[3], const PreparedGoals<S>& g) const { return geometry::boxDistance(p, g.table_c, g.table_h); }
-  template <typename V, typename S>
-  bool anyCloser(const V p[3], S reach, const PreparedGoals<S>& g) const {
-    return simd::anyPositive(reach * reach - geometry::boxOutsideDistance2(p, g.table_c, g.table_h));
+  template <typename S>
+  Params<S> params(const PreparedGoals<S>& g) const {
+    return {{g.table_c[0], g.table_c[1], g.table_c[2]}, {g.table_h[0], g.table_h[1], g.table_h[2]}};
   }
+  template <typename S>
+  static S size(const Params<S>&) { return S(0); }
+  template <typename V, typename S>
+  static V near2(const V p[3], const Params<S>& P) { return geometry::boxOutsideDistance2(p, P.c, P.h); }
+  template <typename V, typename S>
+  static V distance(const V p[3], const Params<S>& P) { return geometry::boxDistance(p, P.c, P.h); }
+  template <typename V, typename S>
+  static V distanceFromNear2(const V p[3], const V&, const Params<S>& P) { return distance(p, P); }  // inside: not from d2
 };
 
 struct HandShape {
   template <typename S>
+  struct Params {
+    S c[3], r;
+  };
+  template <typename S>
   bool active(const PreparedGoals<S>& g) const { return g.has_hand; }
+  template <typename S>
+  Params<S> params(const PreparedGoals<S>& g) const { return {{g.hand_c[0], g.hand_c[1], g.hand_c[2]}, g.hand_r}; }
+  template <typename S>
+  static S size(const Params<S>& P) { return P.r; }
   template <typename V, typename S>
-  V distance(const V p[3], const PreparedGoals<S>& g) const {
-    return geometry::norm3(p[0] - g.hand_c[0], p[1] - g.hand_c[1], p[2] - g.hand_c[2]) - g.hand_r;
+  static V near2(const V p[3], const Params<S>& P) {
+    const V dx = p[0] - P.c[0], dy = p[1] - P.c[1], dz = p[2] - P.c[2];
+    return dx * dx + dy * dy + dz * dz;
   }
   template <typename V, typename S>
-  bool anyCloser(const V p[3], S reach, const PreparedGoals<S>& g) const {
-    const V dx = p[0] - g.hand_c[0], dy = p[1] - g.hand_c[1], dz = p[2] - g.hand_c[2];
-    const S r = reach + g.hand_r;
-    return simd::anyPositive(r * r - (dx * dx + dy * dy + dz * dz));
-  }
+  static V distance(const V p[3], const Params<S>& P) { return simd::vsqrt(near2(p, P)) - P.r; }
+  template <typename V, typename S>
+  static V distanceFromNear2(const V*, const V& d2, const Params<S>& P) { return simd::vsqrt(d2) - P.r; }
 };
 
 // The capsule from the camera to the hand centre: the robot must not come between them.
 struct OcclusionShape {
   double radius = 0.05;  // m
   template <typename S>
+  struct Params {
+    geometry::Segment<S> segment;
+    S radius;
+  };
+  template <typename S>
   bool active(const PreparedGoals<S>& g) const { return g.has_camera && g.has_hand; }
-  template <typename V, typename S>
-  V distance(const V p[3], const PreparedGoals<S>& g) const {
-    return geometry::segmentDistance(p, g.camera, g.hand_c) - static_cast<S>(radius);
+  template <typename S>
+  Params<S> params(const PreparedGoals<S>& g) const {
+    return {geometry::Segment<S>(g.camera, g.hand_c), static_cast<S>(radius)};
   }
+  template <typename S>
+  static S size(const Params<S>& P) { return P.radius; }
   template <typename V, typename S>
-  bool anyCloser(const V p[3], S reach, const PreparedGoals<S>& g) const {
-    const S r = reach + static_cast<S>(radius);
-    return simd::anyPositive(r * r - geometry::segmentDistance2(p, g.camera, g.hand_c));
-  }
+  static V near2(const V p[3], const Params<S>& P) { return P.segment.distance2(p); }
+  template <typename V, typename S>
+  static V distance(const V p[3], const Params<S>& P) { return simd::vsqrt(near2(p, P)) - P.radius; }
+  template <typename V, typename S>
+  static V distanceFromNear2(const V*, const V& d2, const Params<S>& P) { return simd::vsqrt(d2) - P.radius; }
 };
 
 }  // namespace handover
