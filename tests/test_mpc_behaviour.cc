@@ -120,7 +120,9 @@ TEST_F(MpcBehaviourTest, SimRobotNeverLeavesItsJointPositionOrVelocityLimits) {
   std::printf("limits: %zu samples at 1 kHz, peak speed %.0f%% of a joint's limit, least position room %.4f rad\n",
               trace.q.size(), 100 * worst_speed, least_room);
   EXPECT_GT(reachedAt(trace, goal_), 0.0);
-  EXPECT_LT(least_room, 0.2);  // it did press toward the limits
+  // It did press toward the limits: 0.71 rad of room without the joint goal; with it 0.16-0.21 over seeds
+  // and lane widths (float rounding alone moves it by a few centimetres).
+  EXPECT_LT(least_room, 0.25);
 }
 
 TEST_F(MpcBehaviourTest, GoalSetWithUnreachableGraspsConvergesToTheReachableOne) {

@@ -20,8 +20,11 @@ class ManipulabilityCost final : public CostTermT<ManipulabilityCost> {
                       static_cast<S>(c_.weight / c_.threshold);
   }
 
-  // det(J J^T) as the product of the pivots of symmetric Gaussian elimination (LDL^T in place, lower
-  // triangle; a pivot is clamped above zero only where it divides), then its square root.
+  // det(J J^T) by Bareiss' fraction-free elimination on the lower triangle: step k replaces each entry
+  // (r, c > k) by (p_k a_rc - a_rk a_ck) / p_(k-1), p_k the pivot; the last entry is the determinant. Each
+  // division is by the previous step's pivot, so it runs beside the next step instead of in front of it
+  // (LDL^T divides by the current pivot: five divisions in a row on the critical path). A divisor is
+  // clamped above zero. Then the square root.
   template <typename V, typename S>
   static V manipulability(const V (&J)[6][kDof]) {
     // Fully unrolled, so that A lives in registers.
@@ -35,18 +38,20 @@ class ManipulabilityCost final : public CostTermT<ManipulabilityCost> {
         for (int j = 1; j < kDof; ++j) acc = acc + J[r][j] * J[c][j];
         A[r][c] = acc;
       }
-    V det = A[0][0];
+    V inv_prev = V{} + S(1);
+#pragma GCC unroll 5
+    for (int k = 0; k < 5; ++k) {
+      const V p = A[k][k];
 #pragma GCC unroll 6
-    for (int i = 0; i < 5; ++i) {
-      const V inv = S(1) / simd::vmax(A[i][i], V{} + S(1e-20));
+      for (int r = k + 1; r < 6; ++r)
 #pragma GCC unroll 6
-      for (int r = i + 1; r < 6; ++r) {
-        const V f = A[r][i] * inv;
-#pragma GCC unroll 6
-        for (int c = i + 1; c <= r; ++c) A[r][c] = A[r][c] - f * A[c][i];
-      }
-      det = det * A[i + 1][i + 1];
+        for (int c = k + 1; c <= r; ++c) {
+          const V v = p * A[r][c] - A[r][k] * A[c][k];
+          A[r][c] = k == 0 ? v : v * inv_prev;
+        }
+      inv_prev = S(1) / simd::vmax(p, V{} + S(1e-20));
     }
+    const V det = A[5][5];
     return simd::vsqrt(simd::vmax(det, V{}));
   }
 
