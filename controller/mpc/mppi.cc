@@ -82,7 +82,14 @@ void Mppi::reset() {
   best_ = mean_;
 }
 
+void Mppi::propose(std::vector<Vec7> accelerations) {
+  if (!accelerations.empty() && static_cast<int>(accelerations.size()) != horizon())
+    throw std::invalid_argument("Mppi::propose: one acceleration per horizon step is needed");
+  proposal_ = std::move(accelerations);
+}
+
 void Mppi::shift() {
+  proposal_.clear();
   std::rotate(mean_.begin(), mean_.begin() + 1, mean_.end());
   mean_.back() = mean_[mean_.size() - 2];
   std::rotate(best_.begin(), best_.begin() + 1, best_.end());
@@ -105,8 +112,9 @@ void Mppi::prefetchBlock(int b, int locality) const {
 // Block `b`'s action sequences: mean + its particles' pool noise, clamped (particle 1: the previous best;
 // the zero sequences: zero). Each particle's sequence is one row of kLanes x (steps x joints) floats;
 // transposed kLanes columns at a time in registers, it becomes the lanes. The pool outgrows the L2 cache
-// and is read at random: the next block's sequences are prefetched while this block rolls out.
-void Mppi::sampleBlock(int b) {
+// and is read at random: the next block's sequences are prefetched while this block rolls out (the
+// first block of a worker's share, into L1 first).
+void Mppi::sampleBlock(int b, bool first) {
   using simd::kLanes;
   using simd::vf;
   const int n = horizon() * kDof;
@@ -115,7 +123,7 @@ void Mppi::sampleBlock(int b) {
     const int p = b * kLanes + l;
     rows[l] = p >= config_.particles || picks_[p] < 0 ? zeros_.data() : &pool_[static_cast<size_t>(picks_[p]) * n];
   }
-  prefetchBlock(b, 3);
+  if (first) prefetchBlock(b, 3);
   if (b + 1 < blocks_) prefetchBlock(b + 1, 2);
   vf* actions = &actions_[index(b, 0, 0)];
   auto columns = [&](int c) {  // columns c .. c + kLanes
@@ -142,11 +150,14 @@ void Mppi::sampleBlock(int b) {
   }
   const int H = horizon();
   simd::lane_float* lanes = reinterpret_cast<simd::lane_float*>(actions);
-  for (int p = std::max(b * kLanes, 1); p < std::min((b + 1) * kLanes, 2 + config_.zero_sequences); ++p)
+  const int special = 2 + config_.zero_sequences + (proposal_.empty() ? 0 : 1);
+  for (int p = std::max(b * kLanes, 1); p < std::min({(b + 1) * kLanes, special, config_.particles}); ++p) {
+    const std::vector<Vec7>* sequence = p == 1 ? &best_ : p == special - 1 && !proposal_.empty() ? &proposal_ : nullptr;
     for (int t = 0; t < H; ++t)
       for (int j = 0; j < kDof; ++j)
         lanes[(t * kDof + j) * kLanes + p % kLanes] =
-            p == 1 ? static_cast<float>(std::clamp(best_[t][j], -acc_limit_[j], acc_limit_[j])) : 0.0f;
+            sequence ? static_cast<float>(std::clamp((*sequence)[t][j], -acc_limit_[j], acc_limit_[j])) : 0.0f;
+  }
 }
 
 void Mppi::rolloutBlock(int b, const Vec7& q0, const Vec7& dq0, std::vector<simd::vf>* per_term) {
@@ -189,6 +200,9 @@ void Mppi::rolloutBlock(int b, const Vec7& q0, const Vec7& dq0, StepKinematics<s
 void Mppi::iterate(const Vec7& q, const Vec7& dq, const MpcGoals& goals) {
   goals_f_.prepare(goals);
   if (config_.resample_noise) drawNoise();  // cheap after the first call: picks from the pool
+  const int proposal_slot = 2 + config_.zero_sequences;
+  if (proposal_slot < config_.particles && !config_.resample_noise) picks_[proposal_slot] = proposal_slot;
+  if (proposal_slot < config_.particles && !proposal_.empty()) picks_[proposal_slot] = -1;  // no noise
   for (int t = 0; t < horizon(); ++t)
     for (int j = 0; j < kDof; ++j) mean_f_[static_cast<size_t>(t) * kDof + j] = static_cast<float>(mean_[t][j]);
   // Blocks are independent and each is computed the same way on any worker: the split changes no result.
@@ -196,7 +210,7 @@ void Mppi::iterate(const Vec7& q, const Vec7& dq, const MpcGoals& goals) {
     Worker& worker = workers_[w];
     const int n = static_cast<int>(workers_.size());
     for (int b = blocks_ * w / n; b < blocks_ * (w + 1) / n; ++b) {
-      sampleBlock(b);
+      sampleBlock(b, b == blocks_ * w / n);
       rolloutBlock(b, q, dq, *worker.step);
     }
   };

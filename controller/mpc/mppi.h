@@ -30,6 +30,10 @@ class Mppi {
   void shift();
   // Back to a zero plan (new task).
   void reset();
+  // An action sequence (one acceleration per step) to evaluate as one more particle until the next
+  // shift(), e.g. an ancillary controller's guess; clamped like every particle. It takes the first noisy
+  // particle's place, so without one nothing changes. Throws std::invalid_argument for a wrong length.
+  void propose(std::vector<Vec7> accelerations);
 
   int horizon() const { return static_cast<int>(config_.dt.size()); }
   int numBlocks() const { return blocks_; }
@@ -48,7 +52,7 @@ class Mppi {
 
  private:
   size_t index(int block, int t, int j) const { return (static_cast<size_t>(block) * horizon() + t) * kDof + j; }
-  void sampleBlock(int b);
+  void sampleBlock(int b, bool first);
   void prefetchBlock(int b, int locality) const;
   void rolloutBlock(int b, const Vec7& q, const Vec7& dq, StepKinematics<simd::vf>& k, std::vector<simd::vf>* per_term = nullptr);
   void drawNoise();
@@ -65,7 +69,7 @@ class Mppi {
   int blocks_;
   std::vector<double> time_left_;
   std::vector<simd::vf> actions_;  // [block][step][joint]
-  std::vector<Vec7> mean_, best_;
+  std::vector<Vec7> mean_, best_, proposal_;
   std::vector<double> costs_, weights_;
   std::vector<simd::vf> weighted_sum_;  // [step][joint], lanes summed at the end
   double best_cost_ = 0;

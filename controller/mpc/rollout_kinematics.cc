@@ -1,5 +1,6 @@
 #include "controller/mpc/rollout_kinematics.h"
 
+#include <algorithm>
 #include <iterator>
 #include <stdexcept>
 
@@ -9,6 +10,26 @@ namespace {
 // URDF rpy of +-pi/2 leaves ~1e-17 where the rotation has zeros: classify with a tolerance.
 bool near(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) { return (a - b).cwiseAbs().maxCoeff() < 1e-12; }
 
+// Splits `spheres` (indices) at the median along the axis where their centres spread most, until each
+// part holds at most `max` spheres; appends the parts to `out`.
+void splitGroups(const CollisionModel& m, std::vector<int> spheres, int max, std::vector<std::vector<int>>& out) {
+  if (static_cast<int>(spheres.size()) <= max) {
+    out.push_back(spheres);
+    return;
+  }
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+  for (int s : spheres) {
+    lo = lo.cwiseMin(m.spheres[s].head<3>());
+    hi = hi.cwiseMax(m.spheres[s].head<3>());
+  }
+  int axis = 0;
+  (hi - lo).maxCoeff(&axis);
+  std::stable_sort(spheres.begin(), spheres.end(), [&](int a, int b) { return m.spheres[a][axis] < m.spheres[b][axis]; });
+  const auto mid = spheres.begin() + spheres.size() / 2;
+  splitGroups(m, std::vector<int>(spheres.begin(), mid), max, out);
+  splitGroups(m, std::vector<int>(mid, spheres.end()), max, out);
+}
+
 }  // namespace
 
 RolloutKinematics::RolloutKinematics(const KinematicChain& chain, const CollisionModel& collision)
@@ -16,6 +37,29 @@ RolloutKinematics::RolloutKinematics(const KinematicChain& chain, const Collisio
   for (size_t s = 0; s < collision.spheres.size(); ++s) radii_d_[s] = collision.spheres[s][3];
   for (size_t l = 0; l < collision.links.size(); ++l) radii_d_[CollisionModel::kMaxSpheres + l] = collision.links[l].bound_radius;
   for (size_t i = 0; i < std::size(radii_d_); ++i) radii_f_[i] = static_cast<float>(radii_d_[i]);
+  for (size_t l = 0; l < collision.links.size(); ++l) {
+    const CollisionModel::Link& link = collision.links[l];
+    std::vector<int> all;
+    for (int i = link.first; i < link.first + link.count; ++i) all.push_back(i);
+    std::vector<std::vector<int>> parts;
+    splitGroups(collision, all, kGroupSize, parts);
+    group_base_.push_back(static_cast<int>(group_data_d_.size() / 4));
+    groups_.emplace_back();
+    for (const std::vector<int>& part : parts) {
+      groups_.back().push_back({static_cast<int>(group_spheres_.size()), static_cast<int>(part.size())});
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (int i : part) c += collision.spheres[i].head<3>();
+      c /= static_cast<double>(part.size());
+      double r = 0;
+      for (int i : part) r = std::max(r, (collision.spheres[i].head<3>() - c).norm() + collision.spheres[i][3]);
+      r *= 1 + 1e-6;  // float rounding of the centre must not make the bound miss a sphere
+      for (int i : part) group_spheres_.push_back(i);
+      for (double v : {c[0], c[1], c[2], r}) {
+        group_data_d_.push_back(v);
+        group_data_f_.push_back(static_cast<float>(v));
+      }
+    }
+  }
   const Eigen::Matrix3d x_plus = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   for (int i = 0; i < chain.numFrames(); ++i) {
     const KinematicChain::Frame& f = chain.frame(i);
@@ -35,6 +79,8 @@ RolloutKinematics::RolloutKinematics(const KinematicChain& chain, const Collisio
     d.collision_link = -1;
     for (size_t l = 0; l < collision.links.size(); ++l)
       if (collision.links[l].frame == i) d.collision_link = static_cast<int>(l);
+    if (d.collision_link >= 0)
+      for (int r = 0; r < 3; ++r) d.bound_centre[r] = collision.links[d.collision_link].bound_centre[r];
     frames_d_.push_back(d);
     Frame<float> fl{};
     for (int r = 0; r < 3; ++r) {
@@ -45,6 +91,7 @@ RolloutKinematics::RolloutKinematics(const KinematicChain& chain, const Collisio
     fl.rotation = d.rotation;
     fl.joint = d.joint;
     fl.collision_link = d.collision_link;
+    for (int r = 0; r < 3; ++r) fl.bound_centre[r] = static_cast<float>(d.bound_centre[r]);
     frames_f_.push_back(fl);
   }
 }
@@ -108,8 +155,7 @@ void RolloutKinematics::compute(StepKinematics<V>& k) const {
     }
     if (f.collision_link >= 0) {
       const int l = f.collision_link;
-      const Eigen::Vector3d& b = collision_.links[l].bound_centre;
-      const S bx = S(b[0]), by = S(b[1]), bz = S(b[2]);
+      const S bx = f.bound_centre[0], by = f.bound_centre[1], bz = f.bound_centre[2];
       for (int r = 0; r < 3; ++r) {
         for (int c = 0; c < 3; ++c) k.link_R[l][r][c] = R[r][c];
         k.link_p[l][r] = p[r];

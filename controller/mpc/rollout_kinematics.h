@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <type_traits>
+#include <vector>
 
 #include "controller/mpc/collision_model.h"
 #include "controller/mpc/simd.h"
@@ -55,6 +56,27 @@ class RolloutKinematics {
     if (!(k.spheres_ready & (1u << link))) computeSpheres(k, link);
   }
 
+  // Each collision link's spheres in groups of nearby ones (a link of at most kGroupSize spheres is one
+  // group), each group with its own bounding sphere: where a link's bounding sphere reaches an obstacle,
+  // a group's often still does not. Groups never change a cost, only which spheres are tested.
+  static constexpr int kGroupSize = 6;
+  struct Group {
+    int first, count;  // into groupSpheres()
+  };
+  const std::vector<Group>& groups(int link) const { return groups_[link]; }
+  const std::vector<int>& groupSpheres() const { return group_spheres_; }
+  // Group `g` of `link`: its bounding sphere's centre (link frame of k, valid after needSpheres) and radius.
+  template <typename V>
+  void groupCentre(const StepKinematics<V>& k, int link, int g, V out[3]) const {
+    using S = typename Scalar<V>::type;
+    const V(&R)[3][3] = k.link_R[link];
+    const V* p = k.link_p[link];
+    const S* c = groupData<S>(link, g);
+    for (int r = 0; r < 3; ++r) out[r] = p[r] + R[r][0] * c[0] + R[r][1] * c[1] + R[r][2] * c[2];
+  }
+  template <typename S>
+  S groupRadius(int link, int g) const { return groupData<S>(link, g)[3]; }
+
   const CollisionModel& collision() const { return collision_; }
   int numSpheres() const { return static_cast<int>(collision_.spheres.size()); }
   template <typename S>
@@ -73,6 +95,7 @@ class RolloutKinematics {
     Rotation rotation;
     int joint;           // -1: fixed
     int collision_link;  // -1: none
+    S bound_centre[3];   // of the collision link's bounding sphere, in this frame
   };
   template <typename S>
   const std::vector<Frame<S>>& frames() const;
@@ -85,7 +108,19 @@ class RolloutKinematics {
   template <typename V>
   void computeSpheres(const StepKinematics<V>& k, int link) const;
 
+  template <typename S>
+  const S* groupData(int link, int g) const {
+    const size_t i = 4 * static_cast<size_t>(group_base_[link] + g);
+    if constexpr (std::is_same_v<S, float>) return &group_data_f_[i];
+    else return &group_data_d_[i];
+  }
+
   CollisionModel collision_;
+  std::vector<std::vector<Group>> groups_;  // per link
+  std::vector<int> group_spheres_;          // sphere indices, group by group
+  std::vector<int> group_base_;             // per link: index of its first group in group_data
+  std::vector<float> group_data_f_;         // per group: centre (link frame), radius
+  std::vector<double> group_data_d_;
   std::vector<Frame<float>> frames_f_;
   std::vector<Frame<double>> frames_d_;
   float radii_f_[CollisionModel::kMaxSpheres + CollisionModel::kMaxLinks] = {};

@@ -20,6 +20,7 @@ constexpr int kLanes = 4;
 
 typedef float vf __attribute__((vector_size(kLanes * sizeof(float))));
 typedef int vi __attribute__((vector_size(kLanes * sizeof(int))));
+typedef unsigned vu __attribute__((vector_size(kLanes * sizeof(unsigned))));
 // For writing single lanes of vf arrays through a pointer (GCC lets may_alias types alias anything).
 typedef float lane_float __attribute__((may_alias));
 
@@ -96,14 +97,12 @@ inline void sincos(vf x, vf& s, vf& c) {
   const vf z = y * y;
   const vf sp = y + y * z * (-1.6666654611e-1f + z * (8.3321608736e-3f + z * -1.9515295891e-4f));
   const vf cp = 1.0f - 0.5f * z + z * z * (4.166664568298827e-2f + z * (-1.388731625493765e-3f + z * 2.443315711809948e-5f));
-  const vi q = j & 3;
-  const vi swap = (q & 1) != 0;
-  vf sv = swap ? cp : sp;
-  vf cv = swap ? sp : cp;
-  sv = (q == 2 || q == 3) ? -sv : sv;
-  cv = (q == 1 || q == 2) ? -cv : cv;
-  s = sv;
-  c = cv;
+  // Quadrant j: odd ones swap sin and cos; the signs flip by bit 1 of j (sin) and of j + 1 (cos), applied
+  // as an xor on the sign bit (exact, and fewer instructions than compares and blends).
+  const vi swap = (j & 1) != 0;
+  const vu sin_sign = reinterpret_cast<vu>(j & 2) << 30, cos_sign = reinterpret_cast<vu>((j + 1) & 2) << 30;
+  s = reinterpret_cast<vf>(reinterpret_cast<vu>(swap ? cp : sp) ^ sin_sign);
+  c = reinterpret_cast<vf>(reinterpret_cast<vu>(swap ? sp : cp) ^ cos_sign);
 }
 
 // Scalar twins, for the double-precision reference.

@@ -1,7 +1,8 @@
 #pragma once
 // Penetration of the robot's spheres into an obstacle, summed: weight * sum max(0, r_i - distance_i).
 // Signed distances are positive inside. Each link's bounding sphere is tested first: where no particle
-// of the block can touch the obstacle with that link, its spheres are skipped.
+// of the block can touch the obstacle with that link, its spheres are skipped; then the same with the
+// bounding sphere of each group of nearby spheres on a link with many (RolloutKinematics::groups).
 #include "controller/mpc/cost_term.h"
 #include "controller/mpc/costs/geometry.h"
 
@@ -39,11 +40,21 @@ class SphereObstacleCost final : public CostTermT<SphereObstacleCost<Shape>> {
       const S bound = kin_.boundRadius<S>(l) + margin + size;
       if (!simd::anyPositive(bound * bound - Shape::near2(k.bound[l], P))) continue;
       kin_.needSpheres(k, l);
-      for (int s = cm.links[l].first; s < cm.links[l].first + cm.links[l].count; ++s) {
-        const S reach = kin_.radius<S>(s) + margin;
-        const V d2 = Shape::near2(k.sphere[s], P);
-        if (!simd::anyPositive((reach + size) * (reach + size) - d2)) continue;  // most spheres near an obstacle still miss it
-        sum = sum + simd::vmax(reach - Shape::distanceFromNear2(k.sphere[s], d2, P), V{});
+      const auto& groups = kin_.groups(l);
+      for (int gi = 0; gi < static_cast<int>(groups.size()); ++gi) {
+        if (groups.size() > 1) {
+          V centre[3];
+          kin_.groupCentre(k, l, gi, centre);
+          const S reach = kin_.groupRadius<S>(l, gi) + margin + size;
+          if (!simd::anyPositive(reach * reach - Shape::near2(centre, P))) continue;
+        }
+        for (int i = groups[gi].first; i < groups[gi].first + groups[gi].count; ++i) {
+          const int s = kin_.groupSpheres()[i];
+          const S reach = kin_.radius<S>(s) + margin;
+          const V d2 = Shape::near2(k.sphere[s], P);
+          if (!simd::anyPositive((reach + size) * (reach + size) - d2)) continue;  // most spheres near an obstacle still miss it
+          sum = sum + simd::vmax(reach - Shape::distanceFromNear2(k.sphere[s], d2, P), V{});
+        }
       }
     }
     if (c_.tcp_radius >= 0) sum = sum + simd::vmax(static_cast<S>(c_.tcp_radius) + margin - Shape::distance(k.tcp_p, P), V{});
