@@ -38,6 +38,7 @@ class MppiTest : public ::testing::Test {
 
 TEST_F(MppiTest, RolloutKinematicsMatchTheUrdfChain) {
   RolloutKinematics kin(chain_, collision_);
+  EXPECT_TRUE(kin.unrolled());  // the Panda's structure: the unrolled path is the one checked here
   auto lanes = std::make_unique<StepKinematics<simd::vf>>();
   auto scalar = std::make_unique<StepKinematics<double>>();
   std::mt19937 rng(5);

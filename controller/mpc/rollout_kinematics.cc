@@ -30,6 +30,27 @@ void splitGroups(const CollisionModel& m, std::vector<int> spheres, int max, std
   splitGroups(m, std::vector<int>(mid, spheres.end()), max, out);
 }
 
+
+// The Panda's structure (panda.urdf with the collision links of collision_spheres.yaml), as constants.
+struct PandaFrame {
+  bool px, py, pz;
+  int rotation, joint, link;  // rotation: 0 identity, 1 +90 x, 2 -90 x, 3 general
+};
+constexpr PandaFrame kPanda[] = {
+    {false, false, false, 0, -1, -1},  // link0
+    {false, false, true, 0, 0, 0},     // link1
+    {false, false, false, 2, 1, 1},    // link2
+    {false, true, false, 1, 2, 2},     // link3
+    {true, false, false, 1, 3, 3},     // link4
+    {true, true, false, 2, 4, 4},      // link5
+    {false, false, false, 1, 5, 5},    // link6
+    {true, false, false, 1, 6, 6},     // link7
+    {false, false, true, 0, -1, -1},   // link8
+    {false, false, false, 3, -1, 7},   // hand
+    {false, false, true, 0, -1, -1},   // tcp
+};
+constexpr size_t kPandaFrames = sizeof(kPanda) / sizeof(kPanda[0]);
+
 }  // namespace
 
 RolloutKinematics::RolloutKinematics(const KinematicChain& chain, const CollisionModel& collision)
@@ -94,6 +115,13 @@ RolloutKinematics::RolloutKinematics(const KinematicChain& chain, const Collisio
     for (int r = 0; r < 3; ++r) fl.bound_centre[r] = static_cast<float>(d.bound_centre[r]);
     frames_f_.push_back(fl);
   }
+  panda_ = frames_d_.size() == kPandaFrames;
+  for (size_t i = 0; panda_ && i < kPandaFrames; ++i) {
+    const Frame<double>& d = frames_d_[i];
+    const PandaFrame& K = kPanda[i];
+    panda_ = d.p_nonzero[0] == K.px && d.p_nonzero[1] == K.py && d.p_nonzero[2] == K.pz &&
+             static_cast<int>(d.rotation) == K.rotation && d.joint == K.joint && d.collision_link == K.link;
+  }
 }
 
 template <>
@@ -105,64 +133,96 @@ const std::vector<RolloutKinematics::Frame<double>>& RolloutKinematics::frames<d
   return frames_d_;
 }
 
-template <typename V>
-void RolloutKinematics::compute(StepKinematics<V>& k) const {
-  using S = typename Scalar<V>::type;
-  V sn[kDof], cs[kDof];  // all joints first: independent polynomials overlap in the pipeline
-  for (int j = 0; j < kDof; ++j) simd::sincos(k.q[j], sn[j], cs[j]);
-  V R[3][3] = {{V{} + S(1), V{}, V{}}, {V{}, V{} + S(1), V{}}, {V{}, V{}, V{} + S(1)}};
-  V p[3] = {V{}, V{}, V{}};
-  V axis[kDof][3], origin[kDof][3];
-  for (const Frame<S>& f : frames<S>()) {
-    for (int a = 0; a < 3; ++a)
-      if (f.p_nonzero[a])
-        for (int r = 0; r < 3; ++r) p[r] = p[r] + R[r][a] * f.p[a];
-    switch (f.rotation) {
-      case Rotation::kIdentity:
-        break;
-      case Rotation::kXPlus90:  // columns (x, z, -y)
-        for (int r = 0; r < 3; ++r) {
-          const V y = R[r][1];
-          R[r][1] = R[r][2];
-          R[r][2] = -y;
-        }
-        break;
-      case Rotation::kXMinus90:  // columns (x, -z, y)
-        for (int r = 0; r < 3; ++r) {
-          const V y = R[r][1];
-          R[r][1] = -R[r][2];
-          R[r][2] = y;
-        }
-        break;
-      case Rotation::kGeneral:
-        for (int r = 0; r < 3; ++r) {
-          const V x = R[r][0], y = R[r][1], z = R[r][2];
-          for (int c = 0; c < 3; ++c) R[r][c] = x * f.R[0][c] + y * f.R[1][c] + z * f.R[2][c];
-        }
-        break;
+// One frame of the chain: translation, fixed rotation, joint rotation, collision link. The structure
+// (which translation components, which rotation, joint, link) comes from `Kind`: the frame's own fields
+// in the generic loop, compile-time constants in the unrolled Panda path; the arithmetic is the same.
+namespace {
+
+template <typename V, typename S, typename F, typename Kind>
+inline void frameStep(const F& f, const Kind& kind, const V* sn, const V* cs, V (&R)[3][3], V (&p)[3], V (&axis)[kDof][3],
+                      V (&origin)[kDof][3], StepKinematics<V>& k) {
+  for (int a = 0; a < 3; ++a)
+    if (kind.p_nonzero(a))
+      for (int r = 0; r < 3; ++r) p[r] = p[r] + R[r][a] * f.p[a];
+  switch (kind.rotation()) {
+    case 0:  // identity
+      break;
+    case 1:  // +90 degrees about x: columns (x, z, -y)
+      for (int r = 0; r < 3; ++r) {
+        const V y = R[r][1];
+        R[r][1] = R[r][2];
+        R[r][2] = -y;
+      }
+      break;
+    case 2:  // -90 degrees about x: columns (x, -z, y)
+      for (int r = 0; r < 3; ++r) {
+        const V y = R[r][1];
+        R[r][1] = -R[r][2];
+        R[r][2] = y;
+      }
+      break;
+    default:
+      for (int r = 0; r < 3; ++r) {
+        const V x = R[r][0], y = R[r][1], z = R[r][2];
+        for (int c = 0; c < 3; ++c) R[r][c] = x * f.R[0][c] + y * f.R[1][c] + z * f.R[2][c];
+      }
+      break;
+  }
+  const int joint = kind.joint();
+  if (joint >= 0) {
+    for (int r = 0; r < 3; ++r) {
+      axis[joint][r] = R[r][2];
+      origin[joint][r] = p[r];
     }
-    if (f.joint >= 0) {
-      for (int r = 0; r < 3; ++r) {
-        axis[f.joint][r] = R[r][2];
-        origin[f.joint][r] = p[r];
-      }
-      const V s = sn[f.joint], c = cs[f.joint];
-      for (int r = 0; r < 3; ++r) {
-        const V x = R[r][0], y = R[r][1];
-        R[r][0] = c * x + s * y;
-        R[r][1] = c * y - s * x;
-      }
-    }
-    if (f.collision_link >= 0) {
-      const int l = f.collision_link;
-      const S bx = f.bound_centre[0], by = f.bound_centre[1], bz = f.bound_centre[2];
-      for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) k.link_R[l][r][c] = R[r][c];
-        k.link_p[l][r] = p[r];
-        k.bound[l][r] = p[r] + R[r][0] * bx + R[r][1] * by + R[r][2] * bz;
-      }
+    const V s = sn[joint], c = cs[joint];
+    for (int r = 0; r < 3; ++r) {
+      const V x = R[r][0], y = R[r][1];
+      R[r][0] = c * x + s * y;
+      R[r][1] = c * y - s * x;
     }
   }
+  const int l = kind.link();
+  if (l >= 0) {
+    const S bx = f.bound_centre[0], by = f.bound_centre[1], bz = f.bound_centre[2];
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) k.link_R[l][r][c] = R[r][c];
+      k.link_p[l][r] = p[r];
+      k.bound[l][r] = p[r] + R[r][0] * bx + R[r][1] * by + R[r][2] * bz;
+    }
+  }
+}
+
+// The frame's structure read from the frame (generic loop).
+template <typename F>
+struct RuntimeKind {
+  const F& f;
+  bool p_nonzero(int a) const { return f.p_nonzero[a]; }
+  int rotation() const { return static_cast<int>(f.rotation); }
+  int joint() const { return f.joint; }
+  int link() const { return f.collision_link; }
+};
+
+
+template <size_t I>
+struct FixedKind {
+  static constexpr PandaFrame K = kPanda[I];
+  constexpr bool p_nonzero(int a) const { return a == 0 ? K.px : a == 1 ? K.py : K.pz; }
+  constexpr int rotation() const { return K.rotation; }
+  constexpr int joint() const { return K.joint; }
+  constexpr int link() const { return K.link; }
+};
+
+}  // namespace
+
+template <typename V>
+void RolloutKinematics::compute(StepKinematics<V>& k) const {
+  if (panda_) computePanda(k, std::make_index_sequence<kPandaFrames>());
+  else computeGeneric(k);
+}
+
+// Joint axes and origins to the TCP Jacobian, the TCP pose.
+template <typename V>
+inline void finish(StepKinematics<V>& k, const V (&R)[3][3], const V (&p)[3], const V (&axis)[kDof][3], const V (&origin)[kDof][3]) {
   k.spheres_ready = 0;
   for (int r = 0; r < 3; ++r) {
     k.tcp_p[r] = p[r];
@@ -178,6 +238,33 @@ void RolloutKinematics::compute(StepKinematics<V>& k) const {
     k.J[4][j] = z[1];
     k.J[5][j] = z[2];
   }
+}
+
+template <typename V>
+void RolloutKinematics::computeGeneric(StepKinematics<V>& k) const {
+  using S = typename Scalar<V>::type;
+  V sn[kDof], cs[kDof];  // all joints first: independent polynomials overlap in the pipeline
+  for (int j = 0; j < kDof; ++j) simd::sincos(k.q[j], sn[j], cs[j]);
+  V R[3][3] = {{V{} + S(1), V{}, V{}}, {V{}, V{} + S(1), V{}}, {V{}, V{}, V{} + S(1)}};
+  V p[3] = {V{}, V{}, V{}};
+  V axis[kDof][3], origin[kDof][3];
+  for (const Frame<S>& f : frames<S>()) frameStep<V, S>(f, RuntimeKind<Frame<S>>{f}, sn, cs, R, p, axis, origin, k);
+  finish(k, R, p, axis, origin);
+}
+
+// The same, unrolled over the Panda's frames with their structure as constants: no branches, and the
+// compiler schedules across frames.
+template <typename V, size_t... I>
+void RolloutKinematics::computePanda(StepKinematics<V>& k, std::index_sequence<I...>) const {
+  using S = typename Scalar<V>::type;
+  V sn[kDof], cs[kDof];
+  for (int j = 0; j < kDof; ++j) simd::sincos(k.q[j], sn[j], cs[j]);
+  V R[3][3] = {{V{} + S(1), V{}, V{}}, {V{}, V{} + S(1), V{}}, {V{}, V{}, V{} + S(1)}};
+  V p[3] = {V{}, V{}, V{}};
+  V axis[kDof][3], origin[kDof][3];
+  const Frame<S>* f = frames<S>().data();
+  (frameStep<V, S>(f[I], FixedKind<I>{}, sn, cs, R, p, axis, origin, k), ...);
+  finish(k, R, p, axis, origin);
 }
 
 template <typename V>

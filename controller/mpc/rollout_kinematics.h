@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "controller/mpc/collision_model.h"
@@ -77,6 +78,8 @@ class RolloutKinematics {
   template <typename S>
   S groupRadius(int link, int g) const { return groupData<S>(link, g)[3]; }
 
+  // True where the chain has the Panda's structure and the unrolled path runs (same results).
+  bool unrolled() const { return panda_; }
   const CollisionModel& collision() const { return collision_; }
   int numSpheres() const { return static_cast<int>(collision_.spheres.size()); }
   template <typename S>
@@ -107,6 +110,12 @@ class RolloutKinematics {
   }
   template <typename V>
   void computeSpheres(const StepKinematics<V>& k, int link) const;
+  template <typename V>
+  void computeGeneric(StepKinematics<V>& k) const;
+  template <typename V, size_t... I>
+  void computePanda(StepKinematics<V>& k, std::index_sequence<I...>) const;
+
+  bool panda_ = false;  // the frames have the Panda's structure: the unrolled path
 
   template <typename S>
   const S* groupData(int link, int g) const {
