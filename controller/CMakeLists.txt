@@ -34,6 +34,7 @@ add_library(handover_task
   baseline/reactive_policy.cc
   task/grasp_selector.cc
   task/ik_reachability.cc
+  task/line_proposal.cc
   task/mpc_policy.cc
   task/task_state_machine.cc
 )

@@ -12,6 +12,7 @@ constexpr double kPi = 3.14159265358979323846;
 // fixed mix of sines with seeded phases. Weights sum to one, so each axis stays within the amplitude.
 constexpr std::array<double, 4> kTremorHz{0.31, 0.83, 1.7, 9.0};
 constexpr std::array<double, 4> kTremorWeight{0.45, 0.3, 0.15, 0.1};
+constexpr double kClearFraction = 0.3;  // of a retreat spent backing off the object
 
 }  // namespace
 
@@ -47,12 +48,17 @@ Pose HumanMotion::T_world_palm(double t) const {
   const double approach = s_.approach_duration_s > 0 ? minimumJerk((t - s_.approach_start_s) / s_.approach_duration_s)
                                                      : (t >= s_.approach_start_s ? 1.0 : 0.0);
   // Withdrawal (scripted) and retreat (after letting go) both return the hand to rest; the earlier wins.
-  double back = progress(t, retreat_start_, s_.retreat_duration_s);
-  if (s_.withdraw_at_s) back = std::max(back, progress(t, *s_.withdraw_at_s, s_.withdraw_duration_s));
-  const double out = approach * (1 - back);
+  // The hand first backs off the object along its palm normal (the first 30% of the time), then goes to
+  // rest: leaving sideways, its fingers would sweep through the gripper that now holds the object.
+  auto linear = [&](double start, double duration) { return start < 0 ? 0.0 : std::clamp((t - start) / duration, 0.0, 1.0); };
+  double back = linear(retreat_start_, s_.retreat_duration_s);
+  if (s_.withdraw_at_s) back = std::max(back, linear(*s_.withdraw_at_s, s_.withdraw_duration_s));
+  const double clear = minimumJerk(back / kClearFraction), away = minimumJerk((back - kClearFraction) / (1 - kClearFraction));
+  const double out = approach * (1 - away);
 
   Eigen::Vector3d p = s_.rest_position + (s_.hand_position - s_.rest_position) * out;
-  p += push_direction_ * (s_.push_distance_m * progress(t, push_start_, s_.push_duration_s) * (1 - back));
+  p -= s_.R_world_palm.col(2) * (s_.retreat_clearance_m * clear * (1 - away));
+  p += push_direction_ * (s_.push_distance_m * progress(t, push_start_, s_.push_duration_s) * (1 - away));
   for (size_t k = 0; k < kTremorHz.size(); ++k)
     for (int a = 0; a < 3; ++a)
       p[a] += out * s_.tremor_m * kTremorWeight[k] * std::sin(2 * kPi * kTremorHz[k] * t + tremor_phase_[k][a]);

@@ -65,8 +65,15 @@ void SimRobot::gripperStep() {
   if (action_ != Action::kIdle) {
     const double step = speed_ * dt;
     width_ref_ += std::clamp(target_width_ - width_ref_, -step, step);
-    const bool stopped = std::abs(d->ten_velocity[width_tendon_]) < config_.stall_speed;
-    stalled_for_ = stopped ? stalled_for_ + dt : 0.0;
+    // Stopped: the width has stayed within a band since the anchor. The instantaneous finger speed is not
+    // enough: pads squeezing a round object chatter at a few mm/s without going anywhere.
+    const bool stopped = std::abs(width - stall_anchor_) <= config_.stall_band;
+    if (stopped) {
+      stalled_for_ += dt;
+    } else {
+      stall_anchor_ = width;
+      stalled_for_ = 0.0;
+    }
     const bool ref_arrived = width_ref_ == target_width_;
     if (action_ == Action::kMove) {
       if (ref_arrived && std::abs(width - target_width_) < 0.001 && stopped) finishAction(true);
@@ -97,6 +104,7 @@ void SimRobot::startAction(Action action, double target_width, double speed, dou
   target_width_ = target_width;
   speed_ = speed;
   stalled_for_ = 0;
+  stall_anchor_ = -1;
   grasped_ = false;
   width_ref_ = gripperWidth();
 }

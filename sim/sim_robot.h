@@ -21,8 +21,8 @@ struct SimRobotConfig {
   double gripper_width_initial = 0.08;  // m
   GripperLimits gripper;
   double gripper_move_force = 100.0;   // N, force cap while moving (not grasping)
-  double stall_speed = 0.001;          // m/s: below it the fingers count as stopped
-  double stall_time = 0.05;            // s the fingers must be stopped before an action ends
+  double stall_band = 0.0003;          // m: the fingers count as stopped while the width stays this close ...
+  double stall_time = 0.05;            // s ... for this long; then an action ends
 };
 
 class SimRobot final : public RobotHardware, public Gripper {
@@ -63,7 +63,7 @@ class SimRobot final : public RobotHardware, public Gripper {
   // Gripper firmware state.
   Action action_ = Action::kIdle;
   double width_ref_, target_width_ = 0, speed_ = 0, expected_width_ = 0, eps_inner_ = 0, eps_outer_ = 0;
-  double stalled_for_ = 0;
+  double stalled_for_ = 0, stall_anchor_ = -1;
   bool grasped_ = false, last_success_ = false;
 };
 

@@ -147,8 +147,11 @@ TEST(Cli, RunWritesEpisodeJson) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "handover_cli_run";
   std::filesystem::remove_all(dir);
   const std::string scenario = std::string(HANDOVER_TEST_SCENES_DIR) + "/scenarios/location_cracker_box_center_bottom.yaml";
-  const Result r = run("run --scenario " + scenario + " --method yang2021 --seed 2 --out " + dir.string());
+  const Result r = run("run --scenario " + scenario + " --method yang2021 --seed 2 --out " + dir.string() + " --record " +
+                       (dir / "video" / "episode.mp4").string());
   ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_TRUE(std::filesystem::exists(dir / "video" / "episode.mp4"));
+  EXPECT_GT(std::filesystem::file_size(dir / "video" / "episode.mp4"), 20000u);
   EXPECT_NE(r.out.find("location_cracker_box_center_bottom yang2021 seed 2: success"), std::string::npos) << r.out;
   std::ifstream in((dir / "episode.json").string());
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -203,6 +206,10 @@ TEST(Cli, ReachDrivesTheSimulatedPandaToThePoseAndRecordsAVideo) {
   ASSERT_TRUE(std::filesystem::exists(video));
   EXPECT_GT(std::filesystem::file_size(video), 10000u);
   std::filesystem::remove(video);
+  // A pure translation (the home orientation), which only the line proposal gets the MPC started on.
+  const Result t = run("reach --target 0.557,0.031,0.545,0,1,0,0 --timeout 5");
+  ASSERT_EQ(t.code, 0) << t.out;
+  EXPECT_LT(nlohmann::json::parse(t.out)["time_s"].get<double>(), 3.0) << t.out;
 }
 
 }  // namespace

@@ -76,7 +76,7 @@ TEST(EpisodeFailures, LettingGoBeforeTheGripperClosesGivesObjectDrop) {
 
 TEST(Episode, SameScenarioMethodAndSeedGiveTheSameEpisodeJson) {
   EpisodeConfig config;
-  config.time_limit_s = 12;
+  config.time_limit_s = 6;  // into the grasp: perception, selection, MPC and physics have all run
   const Scenario s = scenario("object: pepper_bottle\nholding: lying\nlocation: left\nseed: 5\n");
   const std::string a = toJson(runEpisode(s, "mpc", 2, config), false).dump();
   const std::string b = toJson(runEpisode(s, "mpc", 2, config), false).dump();

@@ -91,6 +91,10 @@ TEST(HumanMotion, PushWithdrawAndRetreat) {
   HumanMotion r(s2);
   r.startRetreat(3.0);
   EXPECT_LT((r.T_world_palm(3.3).translation() - s2.hand_position).norm(), 1e-12);
+  // First backed off 8 cm against the palm normal (away from the object), then to rest.
+  const Eigen::Vector3d backed = r.T_world_palm(3.6).translation() - s2.hand_position;
+  EXPECT_NEAR(backed.dot(-s2.R_world_palm.col(2)), 0.08, 1e-9);
+  EXPECT_NEAR((backed + 0.08 * s2.R_world_palm.col(2)).norm(), 0, 1e-9);
   EXPECT_LT((r.T_world_palm(4.3).translation() - s2.rest_position).norm(), 1e-12);
 }
 

@@ -7,6 +7,7 @@
 #include "benchmarks/cli/commands.h"
 #include "benchmarks/cli/video_writer.h"
 #include "controller/mpc/mpc_controller.h"
+#include "controller/task/line_proposal.h"
 #include "sim/rgbd_camera.h"
 #include "sim/scene_builder.h"
 #include "sim/scene_obstacles.h"
@@ -57,6 +58,7 @@ int runReach(int argc, char** argv) {
   robot.configure();
   robot.activate();
   MpcController controller(mppi, chain.limits(), robot.period());
+  controller.setProposer(lineProposer(chain, mppi.config().dt));
 
   std::unique_ptr<RgbdCamera> camera;
   std::unique_ptr<VideoWriter> video;

@@ -183,9 +183,14 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
       world.step();
     }
 
-    if (std::getenv("HANDOVER_TRACE") && k % 250 == 0) {
+    if (std::getenv("HANDOVER_TRACE") && k % (std::getenv("HANDOVER_TRACE")[0] == '2' ? 20 : 250) == 0) {
       const Pose T = robot.tcpPoseTruth();
-      std::fprintf(stderr, "%6.2f %-14s tcp %.3f %.3f %.3f", t, taskStateName(task.state()), T.translation().x(), T.translation().y(), T.translation().z());
+      const GripperState gs = robot.readOnce();
+      const ObjectContacts& oc = handover->monitor().objectContacts();
+      std::fprintf(stderr, "%6.2f %-14s tcp %.3f %.3f %.3f width %.4f%s%s%s%s F %.1f", t, taskStateName(task.state()),
+                   T.translation().x(), T.translation().y(), T.translation().z(), gs.width, gs.busy ? " busy" : "",
+                   oc.left_finger ? " L" : "", oc.right_finger ? " R" : "", oc.robot_other ? " other" : "",
+                   state.O_F_ext_hat_K.head<3>().norm());
       if (!request.tcp_goals.empty()) {
         const Pose& G = request.tcp_goals.front();
         std::fprintf(stderr, " goal %.3f %.3f %.3f d %.3f ang %.1f n %zu", G.translation().x(), G.translation().y(), G.translation().z(),

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "controller/task/grasp.h"
+
 namespace handover {
 
 void load(const YamlReader& r, ReactiveConfig& c) {
@@ -87,10 +89,19 @@ JointVelocities ReactivePolicy::update(const RobotState& /*state: it plans from 
   switch (request.kind) {
     case MotionRequest::Kind::kHold: desired_.setZero(); break;
     case MotionRequest::Kind::kJointGoal: desired_ = c.k_joint * (request.q_goal - q); break;
-    case MotionRequest::Kind::kPoseGoals:
-      desired_ = request.tcp_goals.empty() ? Vec7::Zero()
-                                           : towardPose(q, request.tcp_goals.front(), c.max_speed, request.avoid_hand ? &obstacles : nullptr);
+    case MotionRequest::Kind::kPoseGoals: {
+      if (request.tcp_goals.empty()) {
+        desired_.setZero();
+        break;
+      }
+      // An attractor to the nearest goal (e.g. of a grasp's two flips).
+      const Pose T = chain_.tipPose(q);
+      const Pose* goal = &request.tcp_goals.front();
+      for (const Pose& g : request.tcp_goals)
+        if (poseDistance(T, g, 0.2) < poseDistance(T, *goal, 0.2)) goal = &g;
+      desired_ = towardPose(q, *goal, c.max_speed, request.avoid_hand ? &obstacles : nullptr);
       break;
+    }
     case MotionRequest::Kind::kLine:
       desired_ = request.tcp_goals.empty() ? Vec7::Zero() : towardPose(q, request.tcp_goals.front(), c.line_speed, nullptr);
       break;

@@ -20,7 +20,7 @@ namespace handover {
 struct ReactiveConfig {
   double k_position = 2.0;        // 1/s
   double k_rotation = 2.0;        // 1/s
-  double max_speed = 0.35;        // m/s, TCP
+  double max_speed = 0.29;        // m/s, TCP: the MPC's typical peak (median p95 TCP speed, location suite)
   double max_angular_speed = 1.0; // rad/s
   double line_speed = 0.12;       // m/s, kLine
   double repulsion_distance = 0.12;  // m from the hand sphere's surface

@@ -20,6 +20,7 @@ void MpcController::reset(const RobotState& s) {
 
 JointVelocities MpcController::update(const MpcGoals& goals) {
   if (period_in_step_ == 0) {
+    if (proposer_) mppi_.propose(proposer_(integrator_.q(), integrator_.dq(), goals));
     for (int i = 0; i < mppi_.config().iterations_per_step; ++i) {
       mppi_.iterate(integrator_.q(), integrator_.dq(), goals);
       ++iterations_;

@@ -2,6 +2,9 @@
 // Runs the MPC in the robot's loop: every control step (the plan's first dt) it optimises from the
 // commanded state and takes the plan's first acceleration; every robot period it integrates that
 // acceleration into a joint-velocity command.
+#include <functional>
+#include <vector>
+
 #include "controller/mpc/acceleration_integrator.h"
 #include "controller/mpc/mppi.h"
 #include "controller/robot/robot_state.h"
@@ -17,6 +20,11 @@ class MpcController {
   JointVelocities update(const MpcGoals& goals);
   int iterations() const { return iterations_; }
 
+  // Asked once per control step, before optimising, from the plan's start state: a guess for
+  // Mppi::propose (empty: none), e.g. an ancillary controller's sequence toward the goal.
+  using Proposer = std::function<std::vector<Vec7>(const Vec7& q, const Vec7& dq, const MpcGoals& goals)>;
+  void setProposer(Proposer proposer) { proposer_ = std::move(proposer); }
+
  private:
   Mppi& mppi_;
   AccelerationIntegrator integrator_;
@@ -24,6 +32,7 @@ class MpcController {
   int period_in_step_ = 0;
   int iterations_ = 0;
   Vec7 target_ = Vec7::Zero();
+  Proposer proposer_;
 };
 
 }  // namespace handover

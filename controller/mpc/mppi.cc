@@ -82,7 +82,14 @@ void Mppi::reset() {
   best_ = mean_;
 }
 
+void Mppi::propose(std::vector<Vec7> accelerations) {
+  if (!accelerations.empty() && static_cast<int>(accelerations.size()) != horizon())
+    throw std::invalid_argument("Mppi::propose: one acceleration per horizon step is needed");
+  proposal_ = std::move(accelerations);
+}
+
 void Mppi::shift() {
+  proposal_.clear();
   std::rotate(mean_.begin(), mean_.begin() + 1, mean_.end());
   mean_.back() = mean_[mean_.size() - 2];
   std::rotate(best_.begin(), best_.begin() + 1, best_.end());
@@ -143,11 +150,14 @@ void Mppi::sampleBlock(int b, bool first) {
   }
   const int H = horizon();
   simd::lane_float* lanes = reinterpret_cast<simd::lane_float*>(actions);
-  for (int p = std::max(b * kLanes, 1); p < std::min((b + 1) * kLanes, 2 + config_.zero_sequences); ++p)
+  const int special = 2 + config_.zero_sequences + (proposal_.empty() ? 0 : 1);
+  for (int p = std::max(b * kLanes, 1); p < std::min({(b + 1) * kLanes, special, config_.particles}); ++p) {
+    const std::vector<Vec7>* sequence = p == 1 ? &best_ : p == special - 1 && !proposal_.empty() ? &proposal_ : nullptr;
     for (int t = 0; t < H; ++t)
       for (int j = 0; j < kDof; ++j)
         lanes[(t * kDof + j) * kLanes + p % kLanes] =
-            p == 1 ? static_cast<float>(std::clamp(best_[t][j], -acc_limit_[j], acc_limit_[j])) : 0.0f;
+            sequence ? static_cast<float>(std::clamp((*sequence)[t][j], -acc_limit_[j], acc_limit_[j])) : 0.0f;
+  }
 }
 
 void Mppi::rolloutBlock(int b, const Vec7& q0, const Vec7& dq0, std::vector<simd::vf>* per_term) {
@@ -190,6 +200,9 @@ void Mppi::rolloutBlock(int b, const Vec7& q0, const Vec7& dq0, StepKinematics<s
 void Mppi::iterate(const Vec7& q, const Vec7& dq, const MpcGoals& goals) {
   goals_f_.prepare(goals);
   if (config_.resample_noise) drawNoise();  // cheap after the first call: picks from the pool
+  const int proposal_slot = 2 + config_.zero_sequences;
+  if (proposal_slot < config_.particles && !config_.resample_noise) picks_[proposal_slot] = proposal_slot;
+  if (proposal_slot < config_.particles && !proposal_.empty()) picks_[proposal_slot] = -1;  // no noise
   for (int t = 0; t < horizon(); ++t)
     for (int j = 0; j < kDof; ++j) mean_f_[static_cast<size_t>(t) * kDof + j] = static_cast<float>(mean_[t][j]);
   // Blocks are independent and each is computed the same way on any worker: the split changes no result.

@@ -30,6 +30,10 @@ class Mppi {
   void shift();
   // Back to a zero plan (new task).
   void reset();
+  // An action sequence (one acceleration per step) to evaluate as one more particle until the next
+  // shift(), e.g. an ancillary controller's guess; clamped like every particle. It takes the first noisy
+  // particle's place, so without one nothing changes. Throws std::invalid_argument for a wrong length.
+  void propose(std::vector<Vec7> accelerations);
 
   int horizon() const { return static_cast<int>(config_.dt.size()); }
   int numBlocks() const { return blocks_; }
@@ -65,7 +69,7 @@ class Mppi {
   int blocks_;
   std::vector<double> time_left_;
   std::vector<simd::vf> actions_;  // [block][step][joint]
-  std::vector<Vec7> mean_, best_;
+  std::vector<Vec7> mean_, best_, proposal_;
   std::vector<double> costs_, weights_;
   std::vector<simd::vf> weighted_sum_;  // [step][joint], lanes summed at the end
   double best_cost_ = 0;

@@ -1,10 +1,14 @@
 #include "controller/task/mpc_policy.h"
 
+#include "controller/task/line_proposal.h"
+
 namespace handover {
 
 MpcPolicy::MpcPolicy(Mppi& mppi, const KinematicChain& chain, const ReactiveConfig& line_config, const Vec7& q_home,
                      double robot_period)
-    : mpc_(mppi, chain.limits(), robot_period), line_(chain, line_config, q_home, robot_period) {}
+    : mpc_(mppi, chain.limits(), robot_period), line_(chain, line_config, q_home, robot_period) {
+  mpc_.setProposer(lineProposer(chain, mppi.config().dt));
+}
 
 void MpcPolicy::reset(const RobotState& state) {
   mpc_.reset(state);

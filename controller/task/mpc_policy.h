@@ -2,6 +2,7 @@
 // The MPC methods' motion: pose goals (one grasp's standoff, or the goal set) and joint goals go to the
 // MPC with the hand, occlusion and table costs; the blocking Grasp's straight lines and holds go to the
 // same line follower every method uses (ReactivePolicy), so methods differ only where the paper's do.
+// Each MPC step also evaluates a straight-line proposal toward the goal (line_proposal.h) as one particle.
 #include "controller/baseline/reactive_policy.h"
 #include "controller/mpc/mpc_controller.h"
 

@@ -38,6 +38,7 @@ void load(const YamlReader& r, TaskConfig& c) {
   r.read("close_force", c.close_force, 1, 100);
   r.read("hold_after_close_s", c.hold_after_close_s, 0, 5);
   r.read("missed_width", c.missed_width, 0, 0.08);
+  r.read("grasp_smoothing", c.grasp_smoothing, 0, 0.99);
   r.read("max_goal_set", c.max_goal_set, 1, 64);
   r.read("goal_set_separation", c.goal_set_separation, 0, 1);
   r.read("place_position", c.place_position);
@@ -100,7 +101,18 @@ void TaskStateMachine::onGrasps(double t, const std::vector<GraspCandidate>& gra
     }
     target_ = ranked_.empty() ? std::nullopt : std::optional<GraspCandidate>(ranked_.front());
   } else {
+    const std::optional<GraspCandidate> previous = target_;
     target_ = selector_.select(grasps);
+    // Temporal consistency: the same grasp seen again is a new noisy estimate of one pose; filter it.
+    if (target_ && previous && previous->id == target_->id) {
+      const double a = config_.grasp_smoothing;
+      Pose& T = target_->T_base_grasp;
+      T.translation() = a * previous->T_base_grasp.translation() + (1 - a) * T.translation();
+      T.linear() = Eigen::Quaterniond(previous->T_base_grasp.linear())
+                       .slerp(1 - a, Eigen::Quaterniond(T.linear()))
+                       .normalized()
+                       .toRotationMatrix();
+    }
   }
   if (target_) no_grasp_since_ = -1;
   else if (no_grasp_since_ < 0) no_grasp_since_ = t;
@@ -145,14 +157,12 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
       }
       if (!target_) break;  // hold until grasps come back
       m.kind = MotionRequest::Kind::kPoseGoals;
-      std::vector<GraspCandidate> goals{*target_};
-      if (config_.goal_set) {
-        // Both flips of each grasp: the same grasp for a parallel gripper, so the MPC may take either.
-        goals.clear();
-        for (const GraspCandidate& g : ranked_) {
-          goals.push_back(g);
-          goals.push_back({flippedGrasp(g.T_base_grasp), g.score, g.id});
-        }
+      // Each grasp with both its flips: the same grasp for a parallel gripper, so the arm may take
+      // whichever its wrist reaches more easily.
+      std::vector<GraspCandidate> goals;
+      for (const GraspCandidate& g : config_.goal_set ? ranked_ : std::vector<GraspCandidate>{*target_}) {
+        goals.push_back(g);
+        goals.push_back({flippedGrasp(g.T_base_grasp), g.score, g.id});
       }
       const GraspCandidate* reached_grasp = nullptr;
       for (const GraspCandidate& g : goals) {

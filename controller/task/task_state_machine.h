@@ -37,13 +37,14 @@ struct TaskConfig {
   double still_time = 0.3;          // s ... for this long (robust to tracking noise, unlike a speed)
   double hand_lost_s = 0.5;         // s without tracking before Approach gives up
   double standoff_position = 0.03;  // m and deg: the standoff counts as reached
-  double standoff_angle_deg = 15;
+  double standoff_angle_deg = 20;  // the straight line in corrects the rest
   double grasp_position = 0.008;    // m and deg: the grasp pose counts as reached
   double grasp_angle_deg = 6;
   double line_speed = 0.12;         // m/s along the straight lines of Grasp
   double close_speed = 0.1, close_force = 40;  // m/s, N
   double hold_after_close_s = 0.2;  // the human lets go 0.1 s after both fingers touch
   double missed_width = 0.004;      // m
+  double grasp_smoothing = 0.7;     // weight of the previous estimate when the selected grasp is seen again
   bool goal_set = false;            // approach all standoffs at once (mpc-goalset)
   int max_goal_set = 8;
   // Goal-set grasps closer than this (m) to a better one are dropped: MPPI's weighted mean of particles
