@@ -42,6 +42,13 @@ struct Segment {
     const S len2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
     inv_len2 = len2 > S(0) ? S(1) / len2 : S(0);
   }
+  // Squared distance from a point to the segment's line (at most that to the segment).
+  template <typename V>
+  V lineDistance2(const V p[3]) const {
+    const V ax = p[0] - a[0], ay = p[1] - a[1], az = p[2] - a[2];
+    const V along = ax * ab[0] + ay * ab[1] + az * ab[2];
+    return (ax * ax + ay * ay + az * az) - along * along * inv_len2;
+  }
   // Squared distance from a point to the segment.
   template <typename V>
   V distance2(const V p[3]) const {

@@ -3,6 +3,8 @@
 // Signed distances are positive inside. Each link's bounding sphere is tested first: where no particle
 // of the block can touch the obstacle with that link, its spheres are skipped; then the same with the
 // bounding sphere of each group of nearby spheres on a link with many (RolloutKinematics::groups).
+#include <cstdint>
+
 #include "controller/mpc/cost_term.h"
 #include "controller/mpc/costs/geometry.h"
 
@@ -35,10 +37,16 @@ class SphereObstacleCost final : public CostTermT<SphereObstacleCost<Shape>> {
     V sum = V{};
     const CollisionModel& cm = kin_.collision();
     const int links = static_cast<int>(cm.links.size());
+    // Every link's bounding sphere first, by Shape::cull2 (at most near2, cheaper), with one branch for
+    // all of them: most steps no link is near, and the tests overlap. On squared distances (no square
+    // root: this runs for every link and step); radii widened by 1e-5 against rounding.
+    std::uint32_t near_links = 0;
     for (int l = 0; l < links; ++l) {
-      // On squared distances (no square root: this runs for every link and step).
-      const S bound = kin_.boundRadius<S>(l) + margin + size;
-      if (!simd::anyPositive(bound * bound - Shape::near2(k.bound[l], P))) continue;
+      const S bound = (kin_.boundRadius<S>(l) + margin + size) * S(1.00001);
+      near_links |= static_cast<std::uint32_t>(simd::anyPositive(bound * bound - Shape::cull2(k.bound[l], P))) << l;
+    }
+    for (int l = 0; near_links != 0 && l < links; ++l) {
+      if (!(near_links & (1u << l))) continue;
       kin_.needSpheres(k, l);
       const auto& groups = kin_.groups(l);
       for (int gi = 0; gi < static_cast<int>(groups.size()); ++gi) {
@@ -83,6 +91,8 @@ struct TableShape {
   template <typename V, typename S>
   static V near2(const V p[3], const Params<S>& P) { return geometry::boxOutsideDistance2(p, P.c, P.h); }
   template <typename V, typename S>
+  static V cull2(const V p[3], const Params<S>& P) { return near2(p, P); }
+  template <typename V, typename S>
   static V distance(const V p[3], const Params<S>& P) { return geometry::boxDistance(p, P.c, P.h); }
   template <typename V, typename S>
   static V distanceFromNear2(const V p[3], const V&, const Params<S>& P) { return distance(p, P); }  // inside: not from d2
@@ -104,6 +114,8 @@ struct HandShape {
     const V dx = p[0] - P.c[0], dy = p[1] - P.c[1], dz = p[2] - P.c[2];
     return dx * dx + dy * dy + dz * dz;
   }
+  template <typename V, typename S>
+  static V cull2(const V p[3], const Params<S>& P) { return near2(p, P); }
   template <typename V, typename S>
   static V distance(const V p[3], const Params<S>& P) { return simd::vsqrt(near2(p, P)) - P.r; }
   template <typename V, typename S>
@@ -128,6 +140,9 @@ struct OcclusionShape {
   static S size(const Params<S>& P) { return P.radius; }
   template <typename V, typename S>
   static V near2(const V p[3], const Params<S>& P) { return P.segment.distance2(p); }
+  // The distance to the segment's line: no clamping, and never more than to the segment.
+  template <typename V, typename S>
+  static V cull2(const V p[3], const Params<S>& P) { return P.segment.lineDistance2(p); }
   template <typename V, typename S>
   static V distance(const V p[3], const Params<S>& P) { return simd::vsqrt(near2(p, P)) - P.radius; }
   template <typename V, typename S>
