@@ -53,7 +53,7 @@ struct Candidate {
 double tcpInset(double half, double depth, double pad_offset) { return half - std::min(depth, half) - pad_offset; }
 
 std::vector<Candidate> candidatesOnPart(const ObjectPart& part, double max_object_width, const GraspSamplingConfig& c,
-                                        double pad_offset) {
+                                        double depth, double pad_offset) {
   std::vector<Candidate> out;
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   auto add = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& approach, const Eigen::Vector3d& closing, double width,
@@ -70,7 +70,7 @@ std::vector<Candidate> candidatesOnPart(const ObjectPart& part, double max_objec
           const double extent = std::max(h[m] - 0.01, 0.0);
           for (double side : {1.0, -1.0})
             for (double s : along(extent, c.positions))
-              add(side * I.col(j) * tcpInset(h[j], c.depth, pad_offset) + s * I.col(m), -side * I.col(j), I.col(k), 2 * h[k], s, extent);
+              add(side * I.col(j) * tcpInset(h[j], depth, pad_offset) + s * I.col(m), -side * I.col(j), I.col(k), 2 * h[k], s, extent);
         }
       break;
     case ObjectPart::Shape::kCylinder:
@@ -83,15 +83,15 @@ std::vector<Candidate> candidatesOnPart(const ObjectPart& part, double max_objec
         // Across the round body, from the side.
         const double extent = std::max(half - 0.01, 0.0);
         for (double s : along(extent, c.positions))
-          add(u * tcpInset(r, c.depth, pad_offset) + s * I.col(2), -u, I.col(2).cross(u), 2 * r, s, extent);
+          add(u * tcpInset(r, depth, pad_offset) + s * I.col(2), -u, I.col(2).cross(u), 2 * r, s, extent);
         // Across the length at the rim (a plate, a coin), from the side.
-        add(u * tcpInset(r, c.depth, pad_offset), -u, I.col(2), 2 * (half + ends), 0, 0);
+        add(u * tcpInset(r, depth, pad_offset), -u, I.col(2), 2 * (half + ends), 0, 0);
       }
       // From either end, across the body.
       for (double side : {1.0, -1.0})
         for (int a = 0; a < 4; ++a) {
           const double phi = kPi * a / 4;
-          add(side * I.col(2) * tcpInset(half + ends, c.depth, pad_offset), -side * I.col(2),
+          add(side * I.col(2) * tcpInset(half + ends, depth, pad_offset), -side * I.col(2),
               Eigen::Vector3d(std::cos(phi), std::sin(phi), 0), 2 * r, 0, 0);
         }
       break;
@@ -100,7 +100,7 @@ std::vector<Candidate> candidatesOnPart(const ObjectPart& part, double max_objec
       for (int j = 0; j < 3; ++j)
         for (double side : {1.0, -1.0})
           for (int k = 0; k < 3; ++k)
-            if (k != j) add(side * I.col(j) * tcpInset(h.x(), c.depth, pad_offset), -side * I.col(j), I.col(k), 2 * h.x(), 0, 0);
+            if (k != j) add(side * I.col(j) * tcpInset(h.x(), depth, pad_offset), -side * I.col(j), I.col(k), 2 * h.x(), 0, 0);
       break;
   }
   return out;
@@ -123,26 +123,24 @@ std::vector<ObjectGrasp> sampleAntipodalGrasps(const ObjectSpec& object, const G
   const std::vector<Eigen::Vector3d> open = gripper.surfacePoints(gripper.max_width);
   const Pose identity = Pose::Identity();
   std::vector<ObjectGrasp> grasps;
-  for (const ObjectPart& part : object.parts) {
-    for (const Candidate& cand : candidatesOnPart(part, gripper.max_width - c.stroke_margin, c, gripper.padOffset())) {
-      const Pose T = part.T_object_part * cand.T_part_tcp;
-      bool free = true;
-      for (const Eigen::Vector3d& p : open)
-        if (objectDistance(object, identity, T * p) < c.clearance) {
-          free = false;
-          break;
-        }
-      if (!free) continue;
-      // The pads must close on something: object between them, at the pads' middle.
-      bool between = false;
-      for (int i = -4; i <= 4 && !between; ++i)
-        between = objectDistance(object, identity, T * Eigen::Vector3d(0, gripper.max_width / 2 * i / 4.0, -gripper.padOffset())) < 0;
-      if (!between) continue;
-      const double centred = cand.extent > 0 ? 1 - std::abs(cand.offset) / cand.extent : 1.0;
-      const double room = 1 - cand.width / gripper.max_width;
-      grasps.push_back({T, std::clamp(0.4 + 0.35 * centred + 0.25 * room, 0.0, 1.0), cand.width});
-    }
-  }
+  // Whether the open gripper at T (object frame) clears the object and closes on some of it.
+  auto feasible = [&](const Pose& T) {
+    for (const Eigen::Vector3d& p : open)
+      if (objectDistance(object, identity, T * p) < c.clearance) return false;
+    for (int i = -4; i <= 4; ++i)  // object between the pads, at their middle
+      if (objectDistance(object, identity, T * Eigen::Vector3d(0, gripper.max_width / 2 * i / 4.0, -gripper.padOffset())) < 0)
+        return true;
+    return false;
+  };
+  for (const ObjectPart& part : object.parts)
+    for (double depth : c.depths)
+      for (const Candidate& cand : candidatesOnPart(part, gripper.max_width - c.stroke_margin, c, depth, gripper.padOffset())) {
+        const Pose T = part.T_object_part * cand.T_part_tcp;
+        if (!feasible(T)) continue;
+        const double centred = cand.extent > 0 ? 1 - std::abs(cand.offset) / cand.extent : 1.0;
+        const double room = 1 - cand.width / gripper.max_width;
+        grasps.push_back({T, std::clamp(0.4 + 0.35 * centred + 0.25 * room, 0.0, 1.0), cand.width});
+      }
   if (static_cast<int>(grasps.size()) > c.max_grasps) {  // thin out evenly, keeping the order
     std::vector<ObjectGrasp> kept;
     for (int i = 0; i < c.max_grasps; ++i) kept.push_back(grasps[i * grasps.size() / c.max_grasps]);

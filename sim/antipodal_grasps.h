@@ -33,7 +33,9 @@ struct ObjectGrasp {
 
 struct GraspSamplingConfig {
   double stroke_margin = 0.01;   // m: the object must be this much narrower than the open gripper
-  double depth = 0.02;           // m the pads' middle goes past the surface it approaches
+  // m the pads' middle goes past the surface it approaches: deep first; the shallow ones stay clear of a
+  // hand holding the object lower down.
+  std::vector<double> depths{0.02, 0.012};
   double clearance = 0.003;      // m between the open gripper and the object
   int positions = 5;             // along each part
   int around = 12;               // approach directions around round parts

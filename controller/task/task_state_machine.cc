@@ -37,6 +37,7 @@ void load(const YamlReader& r, TaskConfig& c) {
   r.read("close_speed", c.close_speed, 0.01, 0.2);
   r.read("close_force", c.close_force, 1, 100);
   r.read("hold_after_close_s", c.hold_after_close_s, 0, 5);
+  r.read("stall_s", c.stall_s, 0.1, 10);
   r.read("missed_width", c.missed_width, 0, 0.08);
   r.read("grasp_smoothing", c.grasp_smoothing, 0, 0.99);
   r.read("max_goal_set", c.max_goal_set, 1, 64);
@@ -56,11 +57,21 @@ void TaskStateMachine::enter(TaskState s, double t) {
   log_ += std::to_string(t).substr(0, 6) + " " + taskStateName(s) + "\n";
   state_ = s;
   entered_at_ = t;
+  best_line_distance_ = 1e9;
+  line_progress_at_ = t;
 }
 
 bool TaskStateMachine::reached(const Pose& T, const Pose& goal, double position, double angle_deg) const {
   return (T.translation() - goal.translation()).norm() < position &&
          Eigen::AngleAxisd(T.linear().transpose() * goal.linear()).angle() < angle_deg * kDegToRad;
+}
+
+bool TaskStateMachine::lineStalled(double t, double distance) {
+  if (distance < best_line_distance_ - 0.001) {
+    best_line_distance_ = distance;
+    line_progress_at_ = t;
+  }
+  return t - line_progress_at_ > config_.stall_s;
 }
 
 void TaskStateMachine::onHand(const HandObservation& hand) {
@@ -184,7 +195,8 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
 
     case TaskState::kGraspForward:
       line(grasp_pose_);
-      if (contact_.update(robot) || reached(T, grasp_pose_, config_.grasp_position, config_.grasp_angle_deg)) {
+      if (contact_.update(robot) || reached(T, grasp_pose_, config_.grasp_position, config_.grasp_angle_deg) ||
+          lineStalled(t, (T.translation() - grasp_pose_.translation()).norm())) {
         gripper_.grasp(0.0, config_.close_speed, config_.close_force, 0.0, config_.open_width);
         times_.closing_started = t;
         enter(TaskState::kGraspClose, t);
@@ -196,9 +208,11 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
       if (!gripper_.readOnce().busy && t - entered_at_ >= config_.hold_after_close_s) enter(TaskState::kGraspRetreat, t);
       break;
 
-    case TaskState::kGraspRetreat:
+    case TaskState::kGraspRetreat: {
       line(standoff_pose_);
-      if (reached(T, standoff_pose_, config_.standoff_position, config_.standoff_angle_deg)) {
+      const bool stalled_clear = lineStalled(t, (T.translation() - standoff_pose_.translation()).norm()) &&
+                                 (T.translation() - grasp_pose_.translation()).norm() > 0.05;
+      if (stalled_clear || reached(T, standoff_pose_, config_.standoff_position, config_.standoff_angle_deg)) {
         if (gripper_.readOnce().width < config_.missed_width) {
           gripper_.move(config_.open_width, config_.close_speed);
           target_.reset();
@@ -209,6 +223,7 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
         }
       }
       break;
+    }
 
     case TaskState::kDropToPlace:
       if (jointGoal(q_place_)) {

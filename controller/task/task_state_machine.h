@@ -43,6 +43,8 @@ struct TaskConfig {
   double line_speed = 0.12;         // m/s along the straight lines of Grasp
   double close_speed = 0.1, close_force = 40;  // m/s, N
   double hold_after_close_s = 0.2;  // the human lets go 0.1 s after both fingers touch
+  double stall_s = 1.0;             // a straight line that gains less than 1 mm in this long has stalled:
+                                    // going in, close there; coming back, done if 5 cm clear of the grasp
   double missed_width = 0.004;      // m
   double grasp_smoothing = 0.7;     // weight of the previous estimate when the selected grasp is seen again
   bool goal_set = false;            // approach all standoffs at once (mpc-goalset)
@@ -97,6 +99,7 @@ class TaskStateMachine {
   void enter(TaskState s, double t);
   bool handPresented(double t) const;
   bool reached(const Pose& T, const Pose& goal, double position, double angle_deg) const;
+  bool lineStalled(double t, double distance);
 
   TaskConfig config_;
   GraspSelector& selector_;
@@ -117,6 +120,7 @@ class TaskStateMachine {
   std::optional<GraspCandidate> target_;        // the grasp being approached or executed
   double grasps_time_ = -1, no_grasp_since_ = -1;
   Pose grasp_pose_, standoff_pose_;             // frozen for the blocking Grasp
+  double best_line_distance_ = 0, line_progress_at_ = 0;  // the straight line's stall watch
 };
 
 }  // namespace handover
