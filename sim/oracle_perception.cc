@@ -24,8 +24,10 @@ std::vector<GraspCandidate> OracleGraspSource::generate(double /*t: the world's 
   std::vector<GraspCandidate> out;
   for (size_t i = 0; i < grasps_.size(); ++i) {
     const Pose T = T_object * grasps_[i].T_object_tcp;
-    bool ok = true;
+    const Eigen::Vector3d outward = Eigen::Vector3d(T.translation().x(), T.translation().y(), 0).normalized();
+    bool ok = T.linear().col(2).dot(outward) >= config_.min_outward_approach;
     for (const Eigen::Vector3d& p_tcp : gripper_points_) {
+      if (!ok) break;
       const Eigen::Vector3d p = T * p_tcp;
       if (p.z() < table_top + config_.table_clearance || handDistance(hand_, T_palm, p) < config_.hand_clearance) {
         ok = false;

@@ -1,7 +1,8 @@
 #pragma once
 // Perception from simulator truth, behind the same interfaces a camera pipeline implements:
 //  - OracleGraspSource: antipodal grasps on the object's true geometry, moved with its true pose plus
-//    seeded pose noise, without those where the open gripper would touch the human hand or the table;
+//    seeded pose noise, without those where the open gripper would touch the human hand or the table, or
+//    that approach from behind the object;
 //  - OracleHandTracker: the palm centre with seeded noise (body tracking).
 #include <random>
 #include <vector>
@@ -18,6 +19,10 @@ struct OracleGraspConfig {
   double rotation_noise = 0.02;   // rad, per axis
   double hand_clearance = 0.015;  // m between the open gripper and the hand
   double table_clearance = 0.01;  // m above the table top
+  // Grasps approached from behind the object (from the human's side, back toward the robot) are dropped:
+  // the approach axis's component along the horizontal direction from the robot base to the grasp must be
+  // at least this (top-down grasps have 0).
+  double min_outward_approach = -0.2;
   GraspSamplingConfig sampling;
 };
 

@@ -14,6 +14,7 @@ void load(const YamlReader& r, OracleGraspConfig& c) {
   r.read("rotation_noise", c.rotation_noise, 0, 1);
   r.read("hand_clearance", c.hand_clearance, 0, 0.2);
   r.read("table_clearance", c.table_clearance, 0, 0.2);
+  r.read("min_outward_approach", c.min_outward_approach, -1, 1);
   r.finish();
 }
 

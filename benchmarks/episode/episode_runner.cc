@@ -102,7 +102,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
     mppi = std::make_unique<Mppi>(chain, collision, mppi_config, config.costs.get());
     policy = std::make_unique<MpcPolicy>(*mppi, chain, config.reactive, q_home, dt);
   } else {
-    policy = std::make_unique<ReactivePolicy>(chain, config.reactive, q_home, dt);
+    policy = std::make_unique<ReactivePolicy>(chain, config.reactive, q_home, dt, &collision);
   }
   MotionObstacles obstacles;
   obstacles.table = boxObstacleFromGeom(world, "table_top");

@@ -25,8 +25,34 @@ void load(const YamlReader& r, ReactiveConfig& c) {
 }
 
 ReactivePolicy::ReactivePolicy(const KinematicChain& chain, const ReactiveConfig& config, const Vec7& q_home,
-                               double robot_period)
-    : chain_(chain), config_(config), q_home_(q_home), integrator_(chain.limits(), robot_period) {}
+                               double robot_period, const CollisionModel* collision)
+    : chain_(chain), collision_(collision), config_(config), q_home_(q_home), integrator_(chain.limits(), robot_period) {
+  frames_.reserve(chain.numFrames());
+}
+
+Vec7 ReactivePolicy::linkRepulsion(const Vec7& q, const SphereObstacle& hand) const {
+  const ReactiveConfig& c = config_;
+  chain_.forward(q, frames_);
+  Vec7 dq = Vec7::Zero();
+  for (const CollisionModel::Link& link : collision_->links) {
+    const Pose& T_link = frames_[link.frame];
+    for (int s = link.first; s < link.first + link.count; ++s) {
+      const Eigen::Vector3d p = T_link * Eigen::Vector3d(collision_->spheres[s].head<3>());
+      const Eigen::Vector3d away = p - hand.centre;
+      const double d = away.norm() - hand.radius - collision_->spheres[s][3];
+      if (d >= c.repulsion_distance || away.norm() < 1e-9) continue;
+      const Eigen::Vector3d v = c.repulsion_gain * c.max_speed * (1 - std::max(d, 0.0) / c.repulsion_distance) * away.normalized();
+      // Point Jacobian's transpose: joint i (rotating about its frame's origin) moves p by axis x (p - origin).
+      for (int f = 1; f <= link.frame; ++f) {
+        const KinematicChain::Frame& frame = chain_.frame(f);
+        if (frame.joint < 0) continue;
+        const Eigen::Vector3d axis = frames_[f].linear() * frame.axis;
+        dq[frame.joint] += axis.cross(p - frames_[f].translation()).dot(v);
+      }
+    }
+  }
+  return dq;
+}
 
 void ReactivePolicy::reset(const RobotState& state) { integrator_.reset(state.q_d, state.dq_d); }
 
@@ -77,7 +103,9 @@ Vec7 ReactivePolicy::towardPose(const Vec7& q, const Pose& goal, double speed_ca
   const Eigen::Matrix<double, 6, 6> A0 = J * J.transpose() + 1e-8 * Eigen::Matrix<double, 6, 6>::Identity();
   const Eigen::Matrix<double, 7, 7> N =
       Eigen::Matrix<double, 7, 7>::Identity() - J.transpose() * A0.ldlt().solve(J);
-  return primary + N * secondary;
+  Vec7 dq = primary + N * secondary;
+  if (obstacles && obstacles->hand && collision_) dq += linkRepulsion(q, *obstacles->hand);
+  return dq;
 }
 
 JointVelocities ReactivePolicy::update(const RobotState& /*state: it plans from its own commanded state*/,

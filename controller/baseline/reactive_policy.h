@@ -4,14 +4,18 @@
 //  - task-space attractor to the (first) TCP goal: v = k_p e_p, w = k_r e_R, each capped (max_speed is
 //    set to match the MPC's typical TCP speed, so methods compare at equal speed);
 //  - repulsion of the TCP and the wrist from the hand sphere within `repulsion_distance`, and from the
-//    table top below `table_clearance`;
+//    table top below `table_clearance`; with a collision model, every link sphere near the hand sphere is
+//    pushed off it too (through its point Jacobian's transpose, as RMPflow's body-collision policies do);
 //  - joint velocities by damped least squares, a null-space pull toward home and away from joint limits;
 //  - a joint-space attractor for joint goals; a straight line (attractor without repulsion, `line_speed`)
 //    for kLine; a smooth stop for kHold.
 // The desired joint velocity is tracked through a jerk-limited integrator, so commands are always
 // accepted by the robot.
+#include <vector>
+
 #include "controller/common/yaml_reader.h"
 #include "controller/kinematics/kinematic_chain.h"
+#include "controller/mpc/collision_model.h"
 #include "controller/mpc/acceleration_integrator.h"
 #include "controller/task/motion_policy.h"
 
@@ -37,7 +41,9 @@ void load(const YamlReader& r, ReactiveConfig& c);
 
 class ReactivePolicy final : public MotionPolicy {
  public:
-  ReactivePolicy(const KinematicChain& chain, const ReactiveConfig& config, const Vec7& q_home, double robot_period);
+  // `collision` (may be null: no link repulsion) and `chain` must outlive the policy.
+  ReactivePolicy(const KinematicChain& chain, const ReactiveConfig& config, const Vec7& q_home, double robot_period,
+                 const CollisionModel* collision = nullptr);
   void reset(const RobotState& state) override;
   JointVelocities update(const RobotState& state, const MotionRequest& request, const MotionObstacles& obstacles) override;
   // The joint velocity it aims for (before acceleration limits), for tests.
@@ -45,9 +51,12 @@ class ReactivePolicy final : public MotionPolicy {
 
  private:
   Vec7 towardPose(const Vec7& q, const Pose& goal, double speed_cap, const MotionObstacles* obstacles) const;
+  Vec7 linkRepulsion(const Vec7& q, const SphereObstacle& hand) const;
 
   const KinematicChain& chain_;
+  const CollisionModel* collision_;
   ReactiveConfig config_;
+  mutable std::vector<Pose> frames_;
   Vec7 q_home_;
   AccelerationIntegrator integrator_;
   Vec7 desired_ = Vec7::Zero();
