@@ -57,9 +57,9 @@ Pose placePose(const Eigen::Vector3d& p) {
 }
 
 std::string viewerCameraMjcf() {
-  const Eigen::Vector3d eye(1.35, -1.05, 0.85), target(0.45, 0.0, 0.25);
+  const Eigen::Vector3d eye(0.95, -0.80, 0.70), target(0.50, 0.0, 0.30);
   return "<mujoco><worldbody><camera name='viewer' pos='" + mjcf::vec(eye) + "' xyaxes='" + lookAtXyAxes(eye, target) +
-         "' fovy='50'/></worldbody></mujoco>";
+         "' fovy='55'/></worldbody></mujoco>";
 }
 
 }  // namespace
