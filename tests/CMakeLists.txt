@@ -30,3 +30,11 @@ handover_test(test_episode handover_episode)
 handover_test(test_task_state_machine handover_task)
 handover_test(test_line_proposal handover_task)
 handover_test(test_mpc_proposal handover_task)
+
+# The smoke suite end to end, as CI runs it: every method on the smoke scenarios, summaries written.
+add_test(NAME bench_smoke_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/smoke_suite)
+add_test(NAME bench_smoke_suite
+         COMMAND handover bench --suite smoke --jobs 2 --quiet 1 --out ${CMAKE_BINARY_DIR}/smoke_suite)
+set_tests_properties(bench_smoke_clean PROPERTIES FIXTURES_SETUP smoke_dir)
+set_tests_properties(bench_smoke_suite PROPERTIES FIXTURES_REQUIRED smoke_dir TIMEOUT 900
+                     PASS_REGULAR_EXPRESSION "smoke: 10 episodes run, 0 reused")
