@@ -20,5 +20,5 @@ target_link_libraries(handover PRIVATE handover_cli_lib)
 # Micro-benchmarks (Google Benchmark), built to build/bin/.
 foreach(name bench_kinematics bench_physics bench_render bench_mpc)
   add_executable(${name} micro/${name}.cc)
-  target_link_libraries(${name} PRIVATE handover_sim handover_mpc benchmark::benchmark benchmark::benchmark_main)
+  target_link_libraries(${name} PRIVATE handover_sim handover_mpc handover_task benchmark::benchmark benchmark::benchmark_main)
 endforeach()

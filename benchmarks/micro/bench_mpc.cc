@@ -5,6 +5,7 @@
 #include "controller/mpc/cost_factory.h"
 #include "controller/mpc/mppi.h"
 #include "controller/robot/panda_constants.h"
+#include "controller/task/line_proposal.h"
 #include "sim/scene_builder.h"
 
 namespace handover {
@@ -42,6 +43,48 @@ void BM_MppiIteration(benchmark::State& state) {
 }
 BENCHMARK(BM_MppiIteration)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 BENCHMARK(BM_MppiIteration)->Name("BM_MppiIterationTwoThreads")->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+
+// The same iteration with the episode's line proposal computed and evaluated as one particle (what the
+// MPC does once per 20 ms control step).
+void BM_MppiIterationWithProposal(benchmark::State& state) {
+  Problem p;
+  MppiConfig config;
+  Mppi mppi(p.chain, p.collision, config);
+  const auto proposer = lineProposer(p.chain, config.dt);
+  const Vec7 q = pandaHome(), dq = Vec7::Zero();
+  for (auto _ : state) {
+    mppi.propose(proposer(q, dq, p.goals));
+    mppi.iterate(q, dq, p.goals);
+    benchmark::DoNotOptimize(mppi.firstAction());
+  }
+}
+BENCHMARK(BM_MppiIterationWithProposal)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+
+// A plain iteration once the plan heads for the goal (warmed up with proposals): the arm sweeps toward
+// the hand sphere, so the collision terms cull less than from a plan at rest.
+void BM_MppiIterationMovingPlan(benchmark::State& state) {
+  Problem p;
+  MppiConfig config;
+  Mppi mppi(p.chain, p.collision, config);
+  const auto proposer = lineProposer(p.chain, config.dt);
+  const Vec7 q = pandaHome(), dq = Vec7::Zero();
+  for (int i = 0; i < 50; ++i) {
+    mppi.propose(proposer(q, dq, p.goals));
+    mppi.iterate(q, dq, p.goals);
+  }
+  for (auto _ : state) {
+    mppi.iterate(q, dq, p.goals);
+    benchmark::DoNotOptimize(mppi.firstAction());
+  }
+}
+BENCHMARK(BM_MppiIterationMovingPlan)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+
+void BM_LineProposal(benchmark::State& state) {
+  Problem p;
+  const std::vector<double> dt = MppiConfig{}.dt;
+  for (auto _ : state) benchmark::DoNotOptimize(lineProposal(p.chain, pandaHome(), Vec7::Zero(), p.goals.tcp_goals[0], dt));
+}
+BENCHMARK(BM_LineProposal)->Unit(benchmark::kMicrosecond);
 
 void BM_RolloutStepKinematics(benchmark::State& state) {
   Problem p;

@@ -1,5 +1,5 @@
-# Panda collision spheres for the MPC's collision costs (STORM's published set), in each link's frame,
-# metres: [x, y, z, radius]. Link names are those of panda.urdf.
+# Panda collision spheres for the MPC's collision costs (STORM's published set, plus four on the open
+# fingers), in each link's frame, metres: [x, y, z, radius]. Link names are those of panda.urdf.
 links:
   panda_link1: [[0, -0.08, 0, 0.06], [0, -0.03, 0, 0.06], [0, 0, -0.12, 0.06], [0, 0, -0.17, 0.06]]
   panda_link2: [[0, 0, 0.03, 0.06], [0, 0, 0.08, 0.06], [0, -0.12, 0, 0.06], [0, -0.17, 0, 0.06]]
@@ -16,7 +16,9 @@ links:
                [0, -0.075, 0.03, 0.026], [0, -0.045, 0.03, 0.026], [0, -0.015, 0.03, 0.026],
                [0, 0.015, 0.03, 0.026], [0, 0.045, 0.03, 0.026], [0, 0.075, 0.03, 0.026],
                [0, -0.075, 0.05, 0.024], [0, -0.045, 0.05, 0.024], [0, -0.015, 0.05, 0.024],
-               [0, 0.015, 0.05, 0.024], [0, 0.045, 0.05, 0.024], [0, 0.075, 0.05, 0.024]]
+               [0, 0.015, 0.05, 0.024], [0, 0.045, 0.05, 0.024], [0, 0.075, 0.05, 0.024],
+               # The open fingers (the fingers are not on the kinematic chain; the MPC moves with them open).
+               [0, -0.05, 0.075, 0.016], [0, -0.05, 0.098, 0.014], [0, 0.05, 0.075, 0.016], [0, 0.05, 0.098, 0.014]]
 # Link pairs checked against each other for self collision: the wrist and hand against the shoulder and
 # upper arm (neighbouring links overlap by construction and are never checked).
 self_collision_pairs:
