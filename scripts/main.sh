@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
-# Sets up what is missing, builds, and runs the main job: the paper's handover-location benchmark
-# (3 objects x 3 places x 3 holding ways, every method, trials until 3 successes with a cap of 4),
-# about 10 minutes on 2 cores. Writes results/location/ (summary.md, summary.csv, configurations.csv,
-# one JSON per episode); rerun to resume. Extra arguments go to `handover bench`.
+# Sets up what is missing, builds, and runs the main job: the paper's systematic evaluation and its
+# household-object table, every method, trials until 3 successes (at most 4) per configuration:
+#   location  (3 objects x 3 places x 3 holding ways)    -> results/location/
+#   rotation  (45 degrees about the standing axis)       -> results/rotation/
+#   household (the user study's ten objects)             -> results/household/
+# About 7 minutes on 2 cores once built (6.5 measured, 656 episodes). Each folder gets summary.md, summary.csv, configurations.csv and
+# one JSON per episode; rerun to resume. Extra arguments go to every `handover bench` (e.g. --jobs 4).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/scripts/setup.sh"
-"$here/build/bin/handover" bench --suite location --trials 4 --successes 3 --out "$here/results/location" "$@"
-cat "$here/results/location/summary.md"
+for suite in location rotation household; do
+  "$here/build/bin/handover" bench --suite "$suite" --trials 4 --successes 3 --out "$here/results/$suite" "$@"
+done
+for suite in location rotation household; do cat "$here/results/$suite/summary.md"; echo; done
