@@ -152,6 +152,22 @@ TEST(TaskStateMachine, GoesBackToWaitWhenTheHandLeaves) {
   EXPECT_EQ(rig.fsm->state(), TaskState::kWait);
 }
 
+TEST(TaskStateMachine, GivesUpOnAGraspItCannotApproachAndTakesAnother) {
+  Rig rig;
+  rig.hand = Eigen::Vector3d(0.6, 0.05, 0.22);
+  GraspCandidate far = graspAt({1.5, 0.0, 0.3});  // beyond the arm: the approach stalls
+  far.id = 1;
+  far.score = 1.0;
+  GraspCandidate near = graspAt({0.55, 0.05, 0.30});
+  near.id = 2;
+  near.score = 0.1;  // below the selection's minimum score: chosen only once the other is given up
+  rig.grasps = {far, near};
+  rig.run(15, [&] { return rig.fsm->state() == TaskState::kGraspForward; });
+  ASSERT_EQ(rig.fsm->state(), TaskState::kGraspForward) << rig.fsm->log();
+  EXPECT_EQ(rig.fsm->target()->id, 2);
+  EXPECT_NE(rig.fsm->log().find("gives up on grasp 1"), std::string::npos) << rig.fsm->log();
+}
+
 TEST(TaskStateMachine, ConfigErrorsNameTheKey) {
   TaskConfig c;
   EXPECT_THROW(load(YamlReader::fromString("standoff_m: 2\n", "task.yaml"), c), InputError);

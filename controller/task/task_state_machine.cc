@@ -1,5 +1,6 @@
 #include "controller/task/task_state_machine.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace handover {
@@ -38,6 +39,8 @@ void load(const YamlReader& r, TaskConfig& c) {
   r.read("close_force", c.close_force, 1, 100);
   r.read("hold_after_close_s", c.hold_after_close_s, 0, 5);
   r.read("stall_s", c.stall_s, 0.1, 10);
+  r.read("approach_stall_s", c.approach_stall_s, 0.1, 60);
+  r.read("avoid_grasp_s", c.avoid_grasp_s, 0, 60);
   r.read("missed_width", c.missed_width, 0, 0.08);
   r.read("grasp_smoothing", c.grasp_smoothing, 0, 0.99);
   r.read("max_goal_set", c.max_goal_set, 1, 64);
@@ -59,6 +62,8 @@ void TaskStateMachine::enter(TaskState s, double t) {
   entered_at_ = t;
   best_line_distance_ = 1e9;
   line_progress_at_ = t;
+  best_approach_distance_ = 1e9;
+  approach_progress_at_ = t;
 }
 
 bool TaskStateMachine::reached(const Pose& T, const Pose& goal, double position, double angle_deg) const {
@@ -98,9 +103,13 @@ bool TaskStateMachine::handPresented(double t) const {
   return !recent_.empty() && hand_.time - still_since_ >= config_.still_time && t - hand_.time < config_.hand_lost_s;
 }
 
-void TaskStateMachine::onGrasps(double t, const std::vector<GraspCandidate>& grasps) {
+void TaskStateMachine::onGrasps(double t, const std::vector<GraspCandidate>& all) {
   grasps_time_ = t;
   if (state_ != TaskState::kWait && state_ != TaskState::kApproach) return;  // Grasp is blocking
+  avoided_.erase(std::remove_if(avoided_.begin(), avoided_.end(), [&](const auto& a) { return a.second < t; }), avoided_.end());
+  std::vector<GraspCandidate> grasps;
+  for (const GraspCandidate& g : all)
+    if (std::none_of(avoided_.begin(), avoided_.end(), [&](const auto& a) { return a.first == g.id; })) grasps.push_back(g);
   if (config_.goal_set) {
     ranked_.clear();
     for (const GraspCandidate& g : selector_.ranked(grasps)) {
@@ -180,6 +189,24 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
         const Pose standoff = standoffPose(g.T_base_grasp, config_.standoff_m);
         m.tcp_goals.push_back(standoff);
         if (!reached_grasp && reached(T, standoff, config_.standoff_position, config_.standoff_angle_deg)) reached_grasp = &g;
+      }
+      // Stall watch: the nearest goal by position plus 0.2 m per rad.
+      double nearest = 1e9;
+      for (const Pose& goal : m.tcp_goals)
+        nearest = std::min(nearest, (T.translation() - goal.translation()).norm() +
+                                        0.2 * Eigen::AngleAxisd(T.linear().transpose() * goal.linear()).angle());
+      if (nearest < best_approach_distance_ - 0.01) {
+        best_approach_distance_ = nearest;
+        approach_progress_at_ = t;
+      }
+      if (!reached_grasp && t - approach_progress_at_ > config_.approach_stall_s) {
+        for (const GraspCandidate& g : goals) avoided_.emplace_back(g.id, t + config_.avoid_grasp_s);
+        log_ += std::to_string(t).substr(0, 6) + " gives up on grasp " + std::to_string(target_->id) + "\n";
+        target_.reset();
+        selector_.reset();
+        best_approach_distance_ = 1e9;
+        approach_progress_at_ = t;
+        break;
       }
       if (reached_grasp) {
         target_ = *reached_grasp;

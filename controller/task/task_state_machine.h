@@ -4,7 +4,8 @@
 // Wait:     at home until a hand is tracked inside the workspace, nearly still, with grasps on its object.
 // Approach: toward the standoff 15 cm back from the selected grasp along its approach axis, re-targeted
 //           whenever grasps update (or toward all standoffs at once, for the goal-set method). Back to
-//           Wait if the hand leaves the workspace or is lost.
+//           Wait if the hand leaves the workspace or is lost. An approach that stops getting closer gives
+//           up on its grasp for a while (another grasp is selected).
 // Grasp:    blocking: a straight line forward to the grasp, stopped early by the contact detector; close
 //           the gripper; pause; a straight line back to the standoff. Fingers closer than missed_width
 //           mean a missed grasp: open and Approach again.
@@ -43,6 +44,8 @@ struct TaskConfig {
   double line_speed = 0.12;         // m/s along the straight lines of Grasp
   double close_speed = 0.1, close_force = 40;  // m/s, N
   double hold_after_close_s = 0.2;  // the human lets go 0.1 s after both fingers touch
+  double approach_stall_s = 2.5;    // an approach that gets no closer (1 cm, counting 0.2 m per rad) in this
+  double avoid_grasp_s = 5.0;       // long gives up on that grasp, which is then passed over for this long
   double stall_s = 1.0;             // a straight line that gains less than 1 mm in this long has stalled:
                                     // going in, close there; coming back, done if 5 cm clear of the grasp
   double missed_width = 0.004;      // m
@@ -121,6 +124,8 @@ class TaskStateMachine {
   double grasps_time_ = -1, no_grasp_since_ = -1;
   Pose grasp_pose_, standoff_pose_;             // frozen for the blocking Grasp
   double best_line_distance_ = 0, line_progress_at_ = 0;  // the straight line's stall watch
+  double best_approach_distance_ = 1e9, approach_progress_at_ = 0;  // the approach's stall watch
+  std::vector<std::pair<int, double>> avoided_;  // grasp ids given up on, until when
 };
 
 }  // namespace handover
