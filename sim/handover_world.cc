@@ -2,6 +2,7 @@
 
 #include "sim/handover_mjcf.h"
 #include "sim/human_names.h"
+#include "sim/mj_pose.h"
 
 namespace handover {
 
@@ -25,12 +26,7 @@ std::unique_ptr<HandoverWorld> HandoverWorld::create(const Scenario& scenario, c
 
 Pose HandoverWorld::objectPose() const {
   const mjData* d = world_->data();
-  Pose T = Pose::Identity();
-  const mjtNum* p = d->xpos + 3 * object_body_;
-  const mjtNum* q = d->xquat + 4 * object_body_;
-  T.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-  T.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
-  return T;
+  return poseFromMj(d->xpos + 3 * object_body_, d->xquat + 4 * object_body_);
 }
 
 }  // namespace handover

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "sim/human_names.h"
+#include "sim/mj_pose.h"
 #include "sim/panda_names.h"
 
 namespace handover {
@@ -51,12 +52,7 @@ void ScriptedHuman::letGo() {
 
 Pose ScriptedHuman::palmPose() const {
   const mjData* d = world_.data();
-  Pose T = Pose::Identity();
-  const mjtNum* p = d->mocap_pos + 3 * mocap_;
-  const mjtNum* q = d->mocap_quat + 4 * mocap_;
-  T.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-  T.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
-  return T;
+  return poseFromMj(d->mocap_pos + 3 * mocap_, d->mocap_quat + 4 * mocap_);
 }
 
 Pose ScriptedHuman::heldObjectPose() const { return palmPose() * T_palm_object_; }

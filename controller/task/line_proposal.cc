@@ -4,26 +4,19 @@
 
 namespace handover {
 
-std::vector<Vec7> lineProposal(const KinematicChain& chain, const Vec7& q0, const Vec7& dq0, const Pose& goal,
-                               const std::vector<double>& dt, const LineProposalConfig& c) {
-  const JointLimits& L = chain.limits();
+namespace {
+
+// Rolls out a controller that wants joint velocity `wanted(q)` (scaled into half the speed limits) and
+// reaches for it with bounded acceleration; returns the accelerations, one per step of dt.
+template <typename Wanted>
+std::vector<Vec7> rollOut(const JointLimits& L, const Vec7& q0, const Vec7& dq0, const std::vector<double>& dt,
+                          const LineProposalConfig& c, Wanted wanted) {
   const Vec7 a_max = c.acceleration_fraction * L.ddq_max;
   Vec7 q = q0, dq = dq0;
   std::vector<Vec7> actions;
   actions.reserve(dt.size());
-  Pose T;
-  Mat6x7 J;
   for (double h : dt) {
-    chain.tipPoseJacobian(q, T, J);
-    Eigen::Vector3d v = c.k_position * (goal.translation() - T.translation());
-    if (v.norm() > c.speed) v *= c.speed / v.norm();
-    const Eigen::AngleAxisd dR(goal.linear() * T.linear().transpose());
-    Eigen::Vector3d w = c.k_rotation * dR.angle() * dR.axis();
-    if (w.norm() > c.angular_speed) w *= c.angular_speed / w.norm();
-    Vec6 twist;
-    twist << v, w;
-    const Eigen::Matrix<double, 6, 6> A = J * J.transpose() + c.damping * c.damping * Eigen::Matrix<double, 6, 6>::Identity();
-    Vec7 dq_wanted = J.transpose() * A.ldlt().solve(twist);
+    Vec7 dq_wanted = wanted(q);
     double scale = 1;
     for (int j = 0; j < kDof; ++j) scale = std::min(scale, 0.5 * L.dq_max[j] / std::max(std::abs(dq_wanted[j]), 1e-12));
     dq_wanted *= scale;
@@ -36,23 +29,29 @@ std::vector<Vec7> lineProposal(const KinematicChain& chain, const Vec7& q0, cons
   return actions;
 }
 
+}  // namespace
+
+std::vector<Vec7> lineProposal(const KinematicChain& chain, const Vec7& q0, const Vec7& dq0, const Pose& goal,
+                               const std::vector<double>& dt, const LineProposalConfig& c) {
+  return rollOut(chain.limits(), q0, dq0, dt, c, [&](const Vec7& q) {
+    Pose T;
+    Mat6x7 J;
+    chain.tipPoseJacobian(q, T, J);
+    Eigen::Vector3d v = c.k_position * (goal.translation() - T.translation());
+    if (v.norm() > c.speed) v *= c.speed / v.norm();
+    const Eigen::AngleAxisd dR(goal.linear() * T.linear().transpose());
+    Eigen::Vector3d w = c.k_rotation * dR.angle() * dR.axis();
+    if (w.norm() > c.angular_speed) w *= c.angular_speed / w.norm();
+    Vec6 twist;
+    twist << v, w;
+    const Eigen::Matrix<double, 6, 6> A = J * J.transpose() + c.damping * c.damping * Eigen::Matrix<double, 6, 6>::Identity();
+    return Vec7(J.transpose() * A.ldlt().solve(twist));
+  });
+}
+
 std::vector<Vec7> jointProposal(const JointLimits& L, const Vec7& q0, const Vec7& dq0, const Vec7& q_goal,
                                 const std::vector<double>& dt, const LineProposalConfig& c) {
-  const Vec7 a_max = c.acceleration_fraction * L.ddq_max;
-  Vec7 q = q0, dq = dq0;
-  std::vector<Vec7> actions;
-  actions.reserve(dt.size());
-  for (double h : dt) {
-    Vec7 dq_wanted = c.k_position * (q_goal - q);
-    double scale = 1;
-    for (int j = 0; j < kDof; ++j) scale = std::min(scale, 0.5 * L.dq_max[j] / std::max(std::abs(dq_wanted[j]), 1e-12));
-    dq_wanted *= scale;
-    const Vec7 a = (std::min(c.k_velocity, 1.0 / h) * (dq_wanted - dq)).cwiseMax(-a_max).cwiseMin(a_max);
-    actions.push_back(a);
-    dq += a * h;
-    q += dq * h;
-  }
-  return actions;
+  return rollOut(L, q0, dq0, dt, c, [&](const Vec7& q) { return Vec7(c.k_position * (q_goal - q)); });
 }
 
 MpcController::Proposer lineProposer(const KinematicChain& chain, std::vector<double> dt, LineProposalConfig config) {
