@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "controller/mpc/mpc_controller.h"
+#include "controller/task/line_proposal.h"
 #include "controller/robot/mock_robot.h"
 #include "sim/scene_builder.h"
 #include "sim/scene_obstacles.h"
@@ -93,6 +94,7 @@ TEST_F(MpcClosedLoopTest, AvoidsAHandSphereOnTheStraightPath) {
   goals_.hand = SphereObstacle{mid, 0.05};
   Mppi mppi(chain_, collision_, MppiConfig{});
   MpcController controller(mppi, chain_.limits(), robot.period());
+  controller.setProposer(lineProposer(chain_, mppi.config().dt));  // as the episodes run it
   RobotState s;
   robot.read(s);
   controller.reset(s);
@@ -113,7 +115,7 @@ TEST_F(MpcClosedLoopTest, AvoidsAHandSphereOnTheStraightPath) {
   }
   std::printf("hand on the path: min clearance %.3f m, final TCP error %.4f m\n", min_clearance, final_error);
   EXPECT_GT(min_clearance, 0.0);
-  EXPECT_LT(final_error, 0.03);  // and it still gets near the goal (settling beside the hand is slow)
+  EXPECT_LT(final_error, 0.01);  // and it settles at the goal (without the line proposal it stalled beside the hand)
 }
 
 }  // namespace
