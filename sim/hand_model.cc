@@ -9,20 +9,12 @@ namespace {
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
-Eigen::Vector3d readVector(const YamlReader& r, const std::string& key, double min, double max) {
-  if (!r.has(key)) r.fail(key, "missing");
-  std::vector<double> v;
-  r.read(key, v, 3, min, max);
-  if (v.size() != 3) r.fail(key, "expected three numbers");
-  return {v[0], v[1], v[2]};
-}
-
 FingerModel readFinger(const YamlReader& r, const std::string& name) {
   FingerModel f;
   f.name = name;
-  f.base = readVector(r, "base", -0.2, 0.2);
-  if (r.has("base_rpy_deg")) f.base_rpy_deg = readVector(r, "base_rpy_deg", -180, 180);
-  const Eigen::Vector3d lengths = readVector(r, "lengths", 0.005, 0.1);
+  f.base = r.vector3("base", -0.2, 0.2);
+  r.read("base_rpy_deg", f.base_rpy_deg, -180, 180);
+  const Eigen::Vector3d lengths = r.vector3("lengths", 0.005, 0.1);
   f.lengths = {lengths.x(), lengths.y(), lengths.z()};
   r.read("radius", f.radius, 0.003, 0.02);
   r.finish();
@@ -92,17 +84,12 @@ HandModel loadHandModel(const std::string& path) {
   const YamlReader r = YamlReader::fromFile(path);
   HandModel hand;
   hand.source = path;
-  hand.palm_half_extents = readVector(r, "palm_half_extents", 0.005, 0.1);
+  hand.palm_half_extents = r.vector3("palm_half_extents", 0.005, 0.1);
   const YamlReader forearm = r.child("forearm");
   forearm.read("length", hand.forearm_length, 0.05, 0.5);
   forearm.read("radius", hand.forearm_radius, 0.01, 0.06);
   forearm.finish();
-  if (r.has("rgba")) {
-    std::vector<double> c;
-    r.read("rgba", c, 4, 0, 1);
-    if (c.size() != 4) r.fail("rgba", "expected four numbers");
-    std::copy(c.begin(), c.end(), hand.rgba.begin());
-  }
+  r.read("rgba", hand.rgba, 0, 1);
   const YamlReader fingers = r.child("fingers");
   for (int f = 0; f < 5; ++f) hand.fingers[f] = readFinger(fingers.child(HandModel::kFingerNames[f]), HandModel::kFingerNames[f]);
   fingers.finish();

@@ -12,17 +12,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Eigen::Vector3d readVector(const YamlReader& r, const std::string& key, bool required, double min, double max) {
-  if (!r.has(key)) {
-    if (required) r.fail(key, "missing");
-    return Eigen::Vector3d::Zero();
-  }
-  std::vector<double> v;
-  r.read(key, v, 3, min, max);
-  if (v.size() != 3) r.fail(key, "expected three numbers");
-  return {v[0], v[1], v[2]};
-}
-
 double readPositive(const YamlReader& r, const std::string& key, double max) {
   if (!r.has(key)) r.fail(key, "missing");
   double v = 0;
@@ -36,7 +25,7 @@ ObjectPart readPart(const YamlReader& r) {
   r.read("shape", shape);
   constexpr double kMaxSize = 0.5;  // m: anything larger is not a hand-held object
   if (shape == "capsule" && r.has("from")) {
-    const Eigen::Vector3d a = readVector(r, "from", true, -1, 1), b = readVector(r, "to", true, -1, 1);
+    const Eigen::Vector3d a = r.vector3("from", -1, 1), b = r.vector3("to", -1, 1);
     const double radius = readPositive(r, "radius", kMaxSize);
     if ((b - a).norm() < 1e-4) r.fail("to", "must differ from 'from'");
     part.shape = ObjectPart::Shape::kCapsule;
@@ -46,7 +35,7 @@ ObjectPart readPart(const YamlReader& r) {
   } else {
     if (shape == "box") {
       part.shape = ObjectPart::Shape::kBox;
-      part.size = readVector(r, "half_extents", true, 1e-4, kMaxSize);
+      part.size = r.vector3("half_extents", 1e-4, kMaxSize);
     } else if (shape == "cylinder" || shape == "capsule") {
       part.shape = shape == "cylinder" ? ObjectPart::Shape::kCylinder : ObjectPart::Shape::kCapsule;
       part.size = {readPositive(r, "radius", kMaxSize), readPositive(r, "half_length", kMaxSize), 0};
@@ -56,8 +45,11 @@ ObjectPart readPart(const YamlReader& r) {
     } else {
       r.fail("shape", "expected box, cylinder, capsule or sphere, got '" + shape + "'");
     }
-    part.T_object_part.translation() = readVector(r, "pos", false, -1, 1);
-    part.T_object_part.linear() = rotationFromRpyDeg(readVector(r, "rpy_deg", false, -360, 360));
+    Eigen::Vector3d pos = Eigen::Vector3d::Zero(), rpy_deg = Eigen::Vector3d::Zero();
+    r.read("pos", pos, -1, 1);
+    r.read("rpy_deg", rpy_deg, -360, 360);
+    part.T_object_part.translation() = pos;
+    part.T_object_part.linear() = rotationFromRpyDeg(rpy_deg);
   }
   r.finish();
   return part;
@@ -69,14 +61,14 @@ HoldingWay readHolding(const YamlReader& r) {
   if (h.name.empty()) r.fail("name", "missing");
   r.read("grip", h.grip);
   if (h.grip.empty()) r.fail("grip", "missing");
-  h.contact = readVector(r, "contact", true, -1, 1);
-  h.palm_normal = readVector(r, "palm_normal", true, -1, 1);
-  h.fingers = readVector(r, "fingers", true, -1, 1);
+  h.contact = r.vector3("contact", -1, 1);
+  h.palm_normal = r.vector3("palm_normal", -1, 1);
+  h.fingers = r.vector3("fingers", -1, 1);
   if (h.palm_normal.norm() < 1e-6) r.fail("palm_normal", "must not be zero");
   if (h.fingers.cross(h.palm_normal).norm() < 1e-3 * h.fingers.norm() * h.palm_normal.norm())
     r.fail("fingers", "must not be parallel to palm_normal");
   r.read("standoff", h.standoff, 0, 0.3);
-  h.object_rpy_deg = readVector(r, "object_rpy_deg", false, -360, 360);
+  r.read("object_rpy_deg", h.object_rpy_deg, -360, 360);
   r.finish();
   return h;
 }
@@ -159,12 +151,7 @@ ObjectSpec loadObjectSpecFile(const std::string& path) {
   spec.name = std::filesystem::path(path).stem().string();
   if (!r.has("mass")) r.fail("mass", "missing");
   r.read("mass", spec.mass, 0.001, 5.0);
-  if (r.has("rgba")) {
-    std::vector<double> c;
-    r.read("rgba", c, 4, 0, 1);
-    if (c.size() != 4) r.fail("rgba", "expected four numbers");
-    std::copy(c.begin(), c.end(), spec.rgba.begin());
-  }
+  r.read("rgba", spec.rgba, 0, 1);
   for (const YamlReader& part : r.list("parts")) spec.parts.push_back(readPart(part));
   if (spec.parts.empty()) r.fail("parts", "an object needs at least one part");
   for (const YamlReader& h : r.list("holdings")) {

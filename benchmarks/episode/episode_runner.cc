@@ -117,7 +117,16 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
     video = std::make_unique<VideoWriter>(options.record_path, options.video_width, options.video_height, 30.0);
   }
 
-  std::map<std::string, std::vector<double>> ms;  // compute time per module call
+  // Compute time per module call; the sinks are looked up once, not every tick.
+  std::map<std::string, std::vector<double>> ms;
+  std::vector<double>& ms_tracking = ms["body_tracking"];
+  std::vector<double>& ms_grasps = ms["grasp_generation"];
+  std::vector<double>& ms_selection = ms["grasp_selection"];
+  std::vector<double>& ms_task = ms["task"];
+  std::vector<double>& ms_motion = ms[method.mpc ? "motion_mpc" : "motion_reactive"];
+  std::vector<double>& ms_physics = ms["physics"];
+  const char* trace = std::getenv("HANDOVER_TRACE");
+  const long trace_every = trace && trace[0] == '2' ? 20 : 250;
   const long tracking_every = std::max(1L, ticksOf(1 / config.body_tracking.rate_hz, dt));
   const long grasps_every = std::max(1L, ticksOf(1 / config.grasp_generation.rate_hz, dt));
   const long tracking_latency = ticksOf(config.body_tracking.latency_s, dt);
@@ -126,10 +135,18 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   const long limit = ticksOf(config.time_limit_s, dt);
   DelayedQueue<HandObservation> hand_queue;
   DelayedQueue<std::vector<GraspCandidate>> grasp_queue;
-  std::vector<double> grasp_times;
 
   const std::vector<HandPrimitive> hand_shape = scenario.hand.posed(scenario.holdingWay().grip);
   std::vector<Pose> frames;
+  std::vector<Eigen::Vector4d> robot_spheres(collision.spheres.size());  // base frame centre, radius
+  auto updateRobotSpheres = [&](const Vec7& q) {
+    chain.forward(q, frames);
+    for (const CollisionModel::Link& link : collision.links)
+      for (int s = link.first; s < link.first + link.count; ++s) {
+        robot_spheres[s].head<3>() = frames[link.frame] * Eigen::Vector3d(collision.spheres[s].head<3>());
+        robot_spheres[s][3] = collision.spheres[s][3];
+      }
+  };
   MotionMetrics motion;
   double min_hand_distance = std::numeric_limits<double>::infinity();
   int occlusion_checks = 0, occluded = 0;
@@ -149,13 +166,12 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
     robot.read(state);
     const double t = state.time;
     if (k % tracking_every == 0) {
-      Timer timer(ms["body_tracking"]);
+      Timer timer(ms_tracking);
       hand_queue.push(k + tracking_latency, tracker.observe(t));
     }
     if (k % grasps_every == 0) {
-      Timer timer(ms["grasp_generation"]);
+      Timer timer(ms_grasps);
       grasp_queue.push(k + grasps_latency, grasp_source.generate(t));
-      grasp_times.push_back(t);
     }
     HandObservation hand;
     while (hand_queue.pop(k, hand)) {
@@ -164,26 +180,26 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
     }
     std::vector<GraspCandidate> grasps;
     while (grasp_queue.pop(k, grasps)) {
-      Timer timer(ms["grasp_selection"]);
+      Timer timer(ms_selection);
       task.onGrasps(t, grasps);
     }
     MotionRequest request;
     {
-      Timer timer(ms["task"]);
+      Timer timer(ms_task);
       request = task.update(state);
     }
     JointVelocities command;
     {
-      Timer timer(ms[method.mpc ? "motion_mpc" : "motion_reactive"]);
+      Timer timer(ms_motion);
       command = policy->update(state, request, obstacles);
     }
     if (robot.write(command) != ReturnType::kOk) ++result.rejected_commands;
     {
-      Timer timer(ms["physics"]);
+      Timer timer(ms_physics);
       world.step();
     }
 
-    if (std::getenv("HANDOVER_TRACE") && k % (std::getenv("HANDOVER_TRACE")[0] == '2' ? 20 : 250) == 0) {
+    if (trace && k % trace_every == 0) {
       const Pose T = robot.tcpPoseTruth();
       const GripperState gs = robot.readOnce();
       const ObjectContacts& oc = handover->monitor().objectContacts();
@@ -201,25 +217,16 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
     // Metrics, from the robot's first move on.
     const bool working = task.times().approach_started >= 0;
     if (working) motion.add(robot.tcpPoseTruth().translation());
-    if (working && k % 10 == 0) {
-      chain.forward(state.q, frames);
-      const Pose T_palm = handover->human().palmPose();
-      for (const CollisionModel::Link& link : collision.links)
-        for (int s = link.first; s < link.first + link.count; ++s) {
-          const Eigen::Vector4d& sphere = collision.spheres[s];
-          const Eigen::Vector3d c = frames[link.frame] * Eigen::Vector3d(sphere.head<3>());
-          min_hand_distance = std::min(min_hand_distance, handDistance(hand_shape, T_palm, c) - sphere[3]);
-        }
-    }
-    if (working && k % tracking_every == 0) {
-      chain.forward(state.q, frames);
-      const Eigen::Vector3d palm = handover->human().palmPose().translation();
+    const bool distance_tick = working && k % 10 == 0, occlusion_tick = working && k % tracking_every == 0;
+    if (distance_tick || occlusion_tick) updateRobotSpheres(state.q);
+    const Pose T_palm = handover->human().palmPose();
+    if (distance_tick)
+      for (const Eigen::Vector4d& s : robot_spheres)
+        min_hand_distance = std::min(min_hand_distance, handDistance(hand_shape, T_palm, s.head<3>()) - s[3]);
+    if (occlusion_tick) {
       bool blocked = false;
-      for (const CollisionModel::Link& link : collision.links)
-        for (int s = link.first; s < link.first + link.count && !blocked; ++s) {
-          const Eigen::Vector4d& sphere = collision.spheres[s];
-          blocked = geometry::segmentSphereDistance(*obstacles.camera, palm, frames[link.frame] * Eigen::Vector3d(sphere.head<3>()), sphere[3]) < 0;
-        }
+      for (const Eigen::Vector4d& s : robot_spheres)
+        blocked = blocked || geometry::segmentSphereDistance(*obstacles.camera, T_palm.translation(), s.head<3>(), s[3]) < 0;
       ++occlusion_checks;
       occluded += blocked;
     }

@@ -114,12 +114,13 @@ JointVelocities ReactivePolicy::update(const RobotState& /*state: it plans from 
   const ReactiveConfig& c = config_;
   const JointLimits& L = chain_.limits();
   const Vec7& q = integrator_.q();
+  Vec7 desired;
   switch (request.kind) {
-    case MotionRequest::Kind::kHold: desired_.setZero(); break;
-    case MotionRequest::Kind::kJointGoal: desired_ = c.k_joint * (request.q_goal - q); break;
+    case MotionRequest::Kind::kHold: desired.setZero(); break;
+    case MotionRequest::Kind::kJointGoal: desired = c.k_joint * (request.q_goal - q); break;
     case MotionRequest::Kind::kPoseGoals: {
       if (request.tcp_goals.empty()) {
-        desired_.setZero();
+        desired.setZero();
         break;
       }
       // An attractor to the nearest goal (e.g. of a grasp's two flips).
@@ -127,18 +128,18 @@ JointVelocities ReactivePolicy::update(const RobotState& /*state: it plans from 
       const Pose* goal = &request.tcp_goals.front();
       for (const Pose& g : request.tcp_goals)
         if (poseDistance(T, g, 0.2) < poseDistance(T, *goal, 0.2)) goal = &g;
-      desired_ = towardPose(q, *goal, c.max_speed, request.avoid_hand ? &obstacles : nullptr);
+      desired = towardPose(q, *goal, c.max_speed, request.avoid_hand ? &obstacles : nullptr);
       break;
     }
     case MotionRequest::Kind::kLine:
-      desired_ = request.tcp_goals.empty() ? Vec7::Zero() : towardPose(q, request.tcp_goals.front(), c.line_speed, nullptr);
+      desired = request.tcp_goals.empty() ? Vec7::Zero() : towardPose(q, request.tcp_goals.front(), c.line_speed, nullptr);
       break;
   }
   // One scale for all joints keeps the direction of motion.
   double scale = 1;
-  for (int i = 0; i < kDof; ++i) scale = std::min(scale, c.joint_speed_fraction * L.dq_max[i] / std::max(std::abs(desired_[i]), 1e-12));
-  desired_ *= scale;
-  Vec7 a = c.k_velocity * (desired_ - integrator_.dq());
+  for (int i = 0; i < kDof; ++i) scale = std::min(scale, c.joint_speed_fraction * L.dq_max[i] / std::max(std::abs(desired[i]), 1e-12));
+  desired *= scale;
+  Vec7 a = c.k_velocity * (desired - integrator_.dq());
   a = a.cwiseMax(-c.acceleration_fraction * L.ddq_max).cwiseMin(c.acceleration_fraction * L.ddq_max);
   JointVelocities cmd;
   cmd.dq = integrator_.step(a);

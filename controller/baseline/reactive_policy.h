@@ -46,8 +46,6 @@ class ReactivePolicy final : public MotionPolicy {
                  const CollisionModel* collision = nullptr);
   void reset(const RobotState& state) override;
   JointVelocities update(const RobotState& state, const MotionRequest& request, const MotionObstacles& obstacles) override;
-  // The joint velocity it aims for (before acceleration limits), for tests.
-  const Vec7& desired() const { return desired_; }
 
  private:
   Vec7 towardPose(const Vec7& q, const Pose& goal, double speed_cap, const MotionObstacles* obstacles) const;
@@ -59,7 +57,6 @@ class ReactivePolicy final : public MotionPolicy {
   mutable std::vector<Pose> frames_;
   Vec7 q_home_;
   AccelerationIntegrator integrator_;
-  Vec7 desired_ = Vec7::Zero();
 };
 
 }  // namespace handover

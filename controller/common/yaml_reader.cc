@@ -104,12 +104,20 @@ void YamlReader::read(const std::string& key, std::vector<double>& value, size_t
   value = out;
 }
 
-void YamlReader::read(const std::string& key, Eigen::Vector3d& value) const {
-  std::vector<double> v;
-  read(key, v, 3, -1e9, 1e9);
+void YamlReader::read(const std::string& key, Eigen::Vector3d& value) const { read(key, value, -1e9, 1e9); }
+
+void YamlReader::read(const std::string& key, Eigen::Vector3d& value, double min, double max) const {
+  std::array<double, 3> v{};
   if (!has(key)) return;
-  if (v.size() != 3) fail(key, "expected [x, y, z]");
+  read(key, v, min, max);
   value = Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+Eigen::Vector3d YamlReader::vector3(const std::string& key, double min, double max) const {
+  if (!has(key)) fail(key, "missing");
+  Eigen::Vector3d v;
+  read(key, v, min, max);
+  return v;
 }
 
 std::vector<YamlReader> YamlReader::list(const std::string& key) const {

@@ -3,6 +3,8 @@
 // finish() rejects keys nobody read. Errors name the file, the key path and the reason.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <array>
 #include <memory>
 #include <set>
 #include <string>
@@ -27,6 +29,18 @@ class YamlReader {
   void read(const std::string& key, std::string& value) const;
   void read(const std::string& key, std::vector<double>& value, size_t min_size, double min, double max) const;
   void read(const std::string& key, Eigen::Vector3d& value) const;
+  void read(const std::string& key, Eigen::Vector3d& value, double min, double max) const;
+  // Exactly N numbers, each in [min, max].
+  template <size_t N>
+  void read(const std::string& key, std::array<double, N>& value, double min, double max) const {
+    if (!has(key)) return;
+    std::vector<double> v;
+    read(key, v, N, min, max);
+    if (v.size() != N) fail(key, "expected " + std::to_string(N) + " numbers");
+    std::copy(v.begin(), v.end(), value.begin());
+  }
+  // A required [x, y, z], each in [min, max].
+  Eigen::Vector3d vector3(const std::string& key, double min, double max) const;
   // The raw node (marked as read), for structures the typed reads do not cover; null if absent.
   YAML::Node raw(const std::string& key) const { return get(key); }
   // A list of maps (e.g. an object's parts): one reader per item, named key[i] in errors.

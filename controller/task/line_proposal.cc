@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "controller/task/grasp.h"
+
 namespace handover {
 
 namespace {
@@ -59,11 +61,8 @@ MpcController::Proposer lineProposer(const KinematicChain& chain, std::vector<do
     if (!goals.tcp_goals.empty()) {
       const Pose T = chain.tipPose(q);
       const Pose* nearest = &goals.tcp_goals.front();
-      auto d = [&](const Pose& g) {
-        return (g.translation() - T.translation()).norm() + 0.2 * Eigen::AngleAxisd(g.linear() * T.linear().transpose()).angle();
-      };
       for (const Pose& g : goals.tcp_goals)
-        if (d(g) < d(*nearest)) nearest = &g;
+        if (poseDistance(T, g, 0.2) < poseDistance(T, *nearest, 0.2)) nearest = &g;
       return lineProposal(chain, q, dq, *nearest, dt, config);
     }
     if (goals.q_goal) return jointProposal(chain.limits(), q, dq, *goals.q_goal, dt, config);

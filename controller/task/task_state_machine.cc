@@ -104,7 +104,6 @@ bool TaskStateMachine::handPresented(double t) const {
 }
 
 void TaskStateMachine::onGrasps(double t, const std::vector<GraspCandidate>& all) {
-  grasps_time_ = t;
   if (state_ != TaskState::kWait && state_ != TaskState::kApproach) return;  // Grasp is blocking
   avoided_.erase(std::remove_if(avoided_.begin(), avoided_.end(), [&](const auto& a) { return a.second < t; }), avoided_.end());
   std::vector<GraspCandidate> grasps;
@@ -192,9 +191,7 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
       }
       // Stall watch: the nearest goal by position plus 0.2 m per rad.
       double nearest = 1e9;
-      for (const Pose& goal : m.tcp_goals)
-        nearest = std::min(nearest, (T.translation() - goal.translation()).norm() +
-                                        0.2 * Eigen::AngleAxisd(T.linear().transpose() * goal.linear()).angle());
+      for (const Pose& goal : m.tcp_goals) nearest = std::min(nearest, poseDistance(T, goal, 0.2));
       if (nearest < best_approach_distance_ - 0.01) {
         best_approach_distance_ = nearest;
         approach_progress_at_ = t;

@@ -121,7 +121,7 @@ class TaskStateMachine {
   double still_since_ = -1;
   std::vector<GraspCandidate> ranked_;          // latest usable grasps, best first
   std::optional<GraspCandidate> target_;        // the grasp being approached or executed
-  double grasps_time_ = -1, no_grasp_since_ = -1;
+  double no_grasp_since_ = -1;
   Pose grasp_pose_, standoff_pose_;             // frozen for the blocking Grasp
   double best_line_distance_ = 0, line_progress_at_ = 0;  // the straight line's stall watch
   double best_approach_distance_ = 1e9, approach_progress_at_ = 0;  // the approach's stall watch
