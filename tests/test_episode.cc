@@ -63,6 +63,10 @@ TEST(EpisodeFailures, TheHumanTouchingTheRobotGivesHandContact) {
   EXPECT_EQ(r.failure, "hand_contact") << r.task_log;
   ASSERT_FALSE(r.events.empty());
   EXPECT_EQ(r.events.front().type, HandoverEventType::kRobotHumanContact);
+  const nlohmann::json j = toJson(r);
+  ASSERT_EQ(j["robot_human_contacts"].size(), 1u);
+  EXPECT_GT(j["robot_human_contacts"][0]["peak_force_n"].get<double>(), 0.0);
+  EXPECT_FALSE(j["robot_human_contacts"][0]["robot_links"].empty());
 }
 
 TEST(EpisodeFailures, LettingGoBeforeTheGripperClosesGivesObjectDrop) {

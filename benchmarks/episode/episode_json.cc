@@ -16,6 +16,10 @@ nlohmann::json orNull(double v) { return v >= 0 ? nlohmann::json(v) : nlohmann::
 nlohmann::json toJson(const EpisodeResult& r, bool timing) {
   nlohmann::json events = nlohmann::json::array();
   for (const HandoverEvent& e : r.events) events.push_back({{"time_s", e.time}, {"type", eventName(e.type)}, {"detail", e.detail}});
+  nlohmann::json contacts = nlohmann::json::array();
+  for (const ContactEpisode& c : r.contacts)
+    contacts.push_back({{"start_s", c.start}, {"end_s", c.end}, {"robot_links", c.robot_bodies},
+                        {"human_geoms", c.human_geoms}, {"peak_force_n", c.peak_force_n}});
   nlohmann::json j = {
       {"scenario", r.scenario},
       {"method", r.method},
@@ -33,6 +37,7 @@ nlohmann::json toJson(const EpisodeResult& r, bool timing) {
       {"sim_time_s", r.sim_time_s},
       {"rejected_commands", r.rejected_commands},
       {"events", events},
+      {"robot_human_contacts", contacts},
       {"task_log", r.task_log},
   };
   if (timing) {

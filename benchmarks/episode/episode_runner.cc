@@ -274,6 +274,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   result.min_hand_distance_m = std::isfinite(min_hand_distance) ? min_hand_distance : -1;
   result.occluded_fraction = occlusion_checks ? static_cast<double>(occluded) / occlusion_checks : 0;
   result.events = handover->monitor().events();
+  result.contacts = handover->monitor().contacts();
   for (auto& [module, samples] : ms) result.compute.push_back({module, summarize(samples)});
   result.sim_time_s = world.time();
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();

@@ -36,6 +36,7 @@ struct EpisodeResult {
   double min_hand_distance_m = 0;      // robot collision spheres to the hand's surface
   double occluded_fraction = 0;        // body-tracking frames with the camera-palm line blocked by the robot
   std::vector<HandoverEvent> events;
+  std::vector<ContactEpisode> contacts;  // robot-human contact: links, human geoms, peak force
   std::vector<ModuleTiming> compute;
   double sim_time_s = 0, wall_time_s = 0;
   int rejected_commands = 0;
