@@ -38,10 +38,11 @@ include(cmake/Dependencies.cmake)
 # Scene data is read from the source tree unless HANDOVER_SCENES_DIR says otherwise at run time.
 set(HANDOVER_DEFAULT_SCENES_DIR "${CMAKE_SOURCE_DIR}/scenes")
 
-add_subdirectory(controller)
 add_subdirectory(perception)
+add_subdirectory(controller)
 add_subdirectory(sim)
 add_subdirectory(benchmarks)
+add_subdirectory(app)
 
 enable_testing()
 add_subdirectory(tests)

@@ -1,42 +1,40 @@
-# Runs on a real robot too: no MuJoCo here.
-add_library(handover_controller
-  kinematics/inverse_kinematics.cc
-  kinematics/kinematic_chain.cc
-  kinematics/urdf_model.cc
-  robot/command_validator.cc
-  robot/robot_hardware.cc
-  robot/mock_robot.cc
-)
-target_include_directories(handover_controller PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(handover_controller
-  PUBLIC Eigen3::Eigen urdfdom::urdfdom_model
-  PRIVATE PkgConfig::TINYXML2)
+# Runs on a real robot too: nothing under controller/ links MuJoCo. One library per folder, in
+# dependency order.
 
-add_library(handover_mpc
-  common/yaml_reader.cc
-  mpc/acceleration_integrator.cc
-  mpc/collision_model.cc
-  mpc/mpc_controller.cc
-  mpc/cost_factory.cc
-  mpc/mpc_config.cc
-  mpc/mpc_goals.cc
-  mpc/mppi.cc
-  mpc/rollout_kinematics.cc
-  mpc/worker_pool.cc
-)
-target_include_directories(handover_mpc PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(handover_mpc PUBLIC handover_controller yaml-cpp)
+# Types, strict YAML reading, input errors, SIMD lanes, where the data lives.
+add_library(handover_common common/config_fields.cc common/scenes_dir.cc common/yaml_reader.cc)
+target_include_directories(handover_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(handover_common PRIVATE HANDOVER_DEFAULT_SCENES_DIR="${HANDOVER_DEFAULT_SCENES_DIR}")
+target_link_libraries(handover_common PUBLIC Eigen3::Eigen yaml-cpp)
+
+# FK, Jacobians and IK from the URDF.
+add_library(handover_kinematics kinematics/inverse_kinematics.cc kinematics/kinematic_chain.cc kinematics/urdf_model.cc)
+target_link_libraries(handover_kinematics PUBLIC handover_common urdfdom::urdfdom_model PRIVATE PkgConfig::TINYXML2)
+
+# The robot interface, its safety checks, the mock backend and limit-respecting command integration.
+add_library(handover_robot robot/command_validator.cc robot/robot_hardware.cc robot/mock_robot.cc
+  robot/acceleration_integrator.cc)
+target_link_libraries(handover_robot PUBLIC handover_kinematics)
+
+# The robot as link spheres.
+add_library(handover_collision collision/collision_model.cc)
+target_link_libraries(handover_collision PUBLIC handover_kinematics)
+
+# The sampling-based MPC.
+add_library(handover_mpc mpc/mpc_controller.cc mpc/cost_factory.cc mpc/mpc_config.cc mpc/mpc_goals.cc mpc/mppi.cc
+  mpc/rollout_kinematics.cc mpc/worker_pool.cc)
+target_link_libraries(handover_mpc PUBLIC handover_collision handover_robot)
 # The rollout's lanes: -fno-math-errno lets sqrt vectorise; SIMD code is checked against the double reference.
 target_compile_options(handover_mpc PRIVATE -fno-math-errno)
 
-# The task layer and the baseline: state machine, grasp selection, reachability, motion policies.
-add_library(handover_task
-  baseline/reactive_policy.cc
-  task/grasp_selector.cc
-  task/ik_reachability.cc
-  task/line_proposal.cc
-  task/mpc_policy.cc
-  task/task_state_machine.cc
-)
-target_include_directories(handover_task PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(handover_task PUBLIC handover_mpc)
+# Task layer: state machine, grasp selection, reachability.
+add_library(handover_task task/grasp_selector.cc task/ik_reachability.cc task/task_state_machine.cc)
+target_link_libraries(handover_task PUBLIC handover_robot handover_perception)
+
+# Motion policies: the MPC's, the reactive baseline, the line proposal.
+add_library(handover_motion motion/line_proposal.cc motion/mpc_policy.cc motion/reactive_policy.cc)
+target_link_libraries(handover_motion PUBLIC handover_mpc handover_task)
+
+# The handover pipeline: methods and the wiring of task, selection and motion.
+add_library(handover_pipeline pipeline/handover_pipeline.cc pipeline/methods.cc pipeline/pipeline_config.cc)
+target_link_libraries(handover_pipeline PUBLIC handover_motion handover_task)

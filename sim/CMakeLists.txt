@@ -1,29 +1,20 @@
-add_library(handover_sim
-  antipodal_grasps.cc
-  oracle_perception.cc
-  shape_distance.cc
-  hand_model.cc
-  handover_events.cc
-  handover_mjcf.cc
-  handover_monitor.cc
-  handover_world.cc
-  human_body.cc
-  human_motion.cc
-  object_spec.cc
-  scenario.cc
-  scripted_human.cc
-  mjcf_xml.cc
-  osmesa_context.cc
-  panda_hardware.cc
-  rgbd_camera.cc
-  scene_obstacles.cc
-  scene_builder.cc
-  sim_robot.cc
-  urdf_to_mjcf.cc
-  world.cc
-)
-target_include_directories(handover_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(handover_sim PRIVATE HANDOVER_DEFAULT_SCENES_DIR="${HANDOVER_DEFAULT_SCENES_DIR}")
-target_link_libraries(handover_sim
-  PUBLIC handover_controller handover_perception handover_mpc handover_task mujoco::mujoco
-  PRIVATE PkgConfig::TINYXML2 PkgConfig::OSMESA)
+# The scenario side without MuJoCo: scenarios, objects, the hand model, human motion, events, distances.
+add_library(handover_scenario scenario/scenario.cc scenario/object_spec.cc scenario/hand_model.cc
+  scenario/human_body.cc scenario/human_motion.cc scenario/handover_events.cc scenario/shape_distance.cc)
+target_include_directories(handover_scenario PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(handover_scenario PUBLIC handover_common)
+
+# MJCF generation (text, no MuJoCo at run time): the scene, the Panda from its URDF, the human side.
+add_library(handover_mjcf mjcf/mjcf_xml.cc mjcf/urdf_to_mjcf.cc mjcf/panda_hardware.cc mjcf/scene_builder.cc
+  mjcf/handover_mjcf.cc)
+target_link_libraries(handover_mjcf PUBLIC handover_scenario handover_kinematics PkgConfig::TINYXML2)
+
+# The MuJoCo world: stepping, SimRobot, the off-screen camera, the scripted human, the monitor.
+add_library(handover_sim mujoco/world.cc mujoco/sim_robot.cc mujoco/rgbd_camera.cc mujoco/osmesa_context.cc
+  mujoco/handover_world.cc mujoco/handover_monitor.cc mujoco/scripted_human.cc mujoco/scene_obstacles.cc)
+target_link_libraries(handover_sim PUBLIC handover_mjcf handover_robot handover_perception handover_mpc mujoco::mujoco
+  PRIVATE PkgConfig::OSMESA)
+
+# Perception from simulator truth.
+add_library(handover_oracle oracle/antipodal_grasps.cc oracle/oracle_perception.cc)
+target_link_libraries(handover_oracle PUBLIC handover_sim handover_perception handover_task)

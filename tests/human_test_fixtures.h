@@ -6,8 +6,8 @@
 #include <string>
 
 #include "controller/kinematics/kinematic_chain.h"
-#include "sim/handover_world.h"
-#include "sim/sim_robot.h"
+#include "sim/mujoco/handover_world.h"
+#include "sim/mujoco/sim_robot.h"
 
 namespace handover::testing_support {
 

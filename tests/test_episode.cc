@@ -2,8 +2,8 @@
 // the benchmark counts them; the same scenario, method and seed give the same episode.json.
 #include <gtest/gtest.h>
 
-#include "benchmarks/episode/episode_json.h"
-#include "benchmarks/episode/methods.h"
+#include "benchmarks/harness/episode_json.h"
+#include "controller/pipeline/methods.h"
 #include "controller/common/input_error.h"
 
 namespace handover {

@@ -5,8 +5,8 @@
 #include "controller/robot/panda_constants.h"
 #include "controller/task/grasp_selector.h"
 #include "controller/task/ik_reachability.h"
-#include "sim/oracle_perception.h"
-#include "sim/shape_distance.h"
+#include "sim/oracle/oracle_perception.h"
+#include "sim/scenario/shape_distance.h"
 #include "tests/human_test_fixtures.h"
 
 namespace handover {

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "sim/human_motion.h"
+#include "sim/scenario/human_motion.h"
 
 namespace handover {
 namespace {

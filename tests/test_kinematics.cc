@@ -10,8 +10,8 @@
 #include "controller/kinematics/inverse_kinematics.h"
 #include "controller/kinematics/kinematic_chain.h"
 #include "controller/robot/panda_constants.h"
-#include "sim/scene_builder.h"
-#include "sim/world.h"
+#include "sim/mjcf/scene_builder.h"
+#include "sim/mujoco/world.h"
 
 namespace handover {
 namespace {

@@ -4,7 +4,7 @@
 
 #include "controller/mpc/mpc_config.h"
 #include "controller/robot/panda_constants.h"
-#include "controller/task/line_proposal.h"
+#include "controller/motion/line_proposal.h"
 
 namespace handover {
 namespace {

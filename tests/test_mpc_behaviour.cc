@@ -3,10 +3,11 @@
 // follow a moving target, and repeat itself bit for bit for the same seed (and any thread count).
 #include <gtest/gtest.h>
 
+#include "controller/common/scenes_dir.h"
 #include "controller/mpc/mpc_controller.h"
 #include "controller/robot/mock_robot.h"
-#include "sim/scene_builder.h"
-#include "sim/sim_robot.h"
+#include "sim/mjcf/scene_builder.h"
+#include "sim/mujoco/sim_robot.h"
 
 namespace handover {
 namespace {
@@ -47,8 +48,9 @@ class MpcBehaviourTest : public ::testing::Test {
   Trace drive(RobotHardware& robot, const std::function<Pose(const RobotState&)>& tcp, const std::function<void()>& step,
               double duration, const MppiConfig& config = {}, const std::string& costs_yaml = "{}",
               const std::function<void(double, MpcGoals&)>& goals_at = nullptr) {
-    const YamlReader costs = YamlReader::fromString(costs_yaml, "test costs");
-    Mppi mppi(chain_, collision_, config, &costs);
+    CostsConfig costs;
+    loadConfig(YamlReader::fromString(costs_yaml, "test costs"), costs);
+    Mppi mppi(chain_, collision_, config, costs);
     MpcController controller(mppi, chain_.limits(), robot.period());
     RobotState s;
     EXPECT_EQ(robot.read(s), ReturnType::kOk);
@@ -86,7 +88,7 @@ class MpcBehaviourTest : public ::testing::Test {
   }
 
   KinematicChain chain_ = KinematicChain::fromUrdfFile(kScenes + "/panda/panda.urdf");
-  CollisionModel collision_ = CollisionModel::fromYamlFile(kScenes + "/panda/collision_spheres.yaml", chain_);
+  CollisionModel collision_ = CollisionModel::fromYamlFile(collisionSpheresPath(kScenes), chain_);
   Pose start_, goal_;
   MpcGoals goals_;
 };

@@ -1,12 +1,13 @@
 // The MPC driving robots through the robot interface: the mock, and the MuJoCo Panda.
 #include <gtest/gtest.h>
 
+#include "controller/common/scenes_dir.h"
 #include "controller/mpc/mpc_controller.h"
-#include "controller/task/line_proposal.h"
+#include "controller/motion/line_proposal.h"
 #include "controller/robot/mock_robot.h"
-#include "sim/scene_builder.h"
-#include "sim/scene_obstacles.h"
-#include "sim/sim_robot.h"
+#include "sim/mjcf/scene_builder.h"
+#include "sim/mujoco/scene_obstacles.h"
+#include "sim/mujoco/sim_robot.h"
 
 namespace handover {
 namespace {
@@ -49,7 +50,7 @@ class MpcClosedLoopTest : public ::testing::Test {
   }
 
   KinematicChain chain_ = KinematicChain::fromUrdfFile(kScenes + "/panda/panda.urdf");
-  CollisionModel collision_ = CollisionModel::fromYamlFile(kScenes + "/panda/collision_spheres.yaml", chain_);
+  CollisionModel collision_ = CollisionModel::fromYamlFile(collisionSpheresPath(kScenes), chain_);
   Pose goal_;
   MpcGoals goals_;
 };

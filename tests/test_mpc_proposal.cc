@@ -2,11 +2,12 @@
 // random joint noise alone does not find (a goal at the current orientation), and stays deterministic.
 #include <gtest/gtest.h>
 
-#include "controller/mpc/collision_model.h"
+#include "controller/common/scenes_dir.h"
+#include "controller/collision/collision_model.h"
 #include "controller/mpc/mpc_controller.h"
 #include "controller/robot/mock_robot.h"
 #include "controller/robot/panda_constants.h"
-#include "controller/task/line_proposal.h"
+#include "controller/motion/line_proposal.h"
 
 namespace handover {
 namespace {
@@ -20,7 +21,7 @@ struct Reach {
 
 Reach reach(const Pose& goal, bool with_proposal, double seconds = 5.0) {
   const KinematicChain chain = KinematicChain::fromUrdfFile(kScenes + "/panda/panda.urdf");
-  const CollisionModel collision = CollisionModel::fromYamlFile(kScenes + "/panda/collision_spheres.yaml", chain);
+  const CollisionModel collision = CollisionModel::fromYamlFile(collisionSpheresPath(kScenes), chain);
   Mppi mppi(chain, collision, MppiConfig{});
   MockRobot robot(chain, pandaHome());
   robot.configure();
@@ -74,7 +75,7 @@ TEST(MpcProposal, StaysDeterministic) {
 
 TEST(MpcProposal, AnEmptyProposalChangesNothingAndAWrongLengthIsRefused) {
   const KinematicChain chain = KinematicChain::fromUrdfFile(kScenes + "/panda/panda.urdf");
-  const CollisionModel collision = CollisionModel::fromYamlFile(kScenes + "/panda/collision_spheres.yaml", chain);
+  const CollisionModel collision = CollisionModel::fromYamlFile(collisionSpheresPath(kScenes), chain);
   MpcGoals goals;
   goals.tcp_goals = {homeTcpMovedBy({0.1, 0.1, 0.0})};
   goals.tcp_goals[0].linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix() * goals.tcp_goals[0].linear();

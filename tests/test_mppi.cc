@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "controller/common/scenes_dir.h"
 #include "controller/common/input_error.h"
 #include "controller/mpc/cost_factory.h"
 #include "controller/mpc/mppi.h"
@@ -17,7 +18,7 @@ const std::string kScenes = HANDOVER_TEST_SCENES_DIR;
 class MppiTest : public ::testing::Test {
  protected:
   KinematicChain chain_ = KinematicChain::fromUrdfFile(kScenes + "/panda/panda.urdf");
-  CollisionModel collision_ = CollisionModel::fromYamlFile(kScenes + "/panda/collision_spheres.yaml", chain_);
+  CollisionModel collision_ = CollisionModel::fromYamlFile(collisionSpheresPath(kScenes), chain_);
 
   Vec7 randomQ(std::mt19937& rng) const {
     Vec7 q;
@@ -223,30 +224,11 @@ TEST_F(MppiTest, ReachesAStaticPoseFromHomeWithinOneCentimetreAndFiveDegrees) {
   EXPECT_GT(reached_at, 0.0);
 }
 
-TEST_F(MppiTest, ShippedConfigFileHoldsTheDefaults) {
-  const YamlReader file = YamlReader::fromFile(kScenes + "/config/mpc.yaml");
-  MppiConfig loaded;
-  loaded.particles = 1;
-  loaded.beta = 0;
-  load(file.child("mppi"), loaded);
-  const MppiConfig defaults;
-  EXPECT_EQ(loaded.particles, defaults.particles);
-  EXPECT_EQ(loaded.beta, defaults.beta);
-  EXPECT_EQ(loaded.threads, defaults.threads);
-  ASSERT_EQ(loaded.dt.size(), defaults.dt.size());
-  for (size_t i = 0; i < loaded.dt.size(); ++i) EXPECT_NEAR(loaded.dt[i], defaults.dt[i], 1e-12);
-  RolloutKinematics kin(chain_, collision_);
-  const YamlReader costs = file.child("costs");
-  EXPECT_EQ(makeCostTerms(&costs, kin, chain_.limits()).size(), costTermNames().size());
-  file.finish();
-}
-
 TEST_F(MppiTest, ConfigErrorsNameTheKey) {
-  RolloutKinematics kin(chain_, collision_);
   auto expectError = [&](const std::string& yaml, const std::string& key) {
-    const YamlReader r = YamlReader::fromString(yaml, "mpc.yaml");
     try {
-      makeCostTerms(&r, kin, chain_.limits());
+      CostsConfig costs;
+      loadConfig(YamlReader::fromString(yaml, "mpc.yaml"), costs);
       FAIL() << yaml;
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("mpc.yaml"), std::string::npos) << e.what();
@@ -258,9 +240,9 @@ TEST_F(MppiTest, ConfigErrorsNameTheKey) {
   expectError("{stop: {weight: -3}}", "stop.weight");
   expectError("{occlusion: {radius: abc}}", "occlusion.radius: expected a finite number");
   MppiConfig c;
-  EXPECT_THROW(load(YamlReader::fromString("{particles: 0}", "mpc.yaml"), c), InputError);
-  EXPECT_THROW(load(YamlReader::fromString("{horizon: 3}", "mpc.yaml"), c), InputError);
-  EXPECT_THROW(load(YamlReader::fromString("{threads: 0}", "mpc.yaml"), c), InputError);
+  EXPECT_THROW(loadConfig(YamlReader::fromString("{particles: 0}", "mpc.yaml"), c), InputError);
+  EXPECT_THROW(loadConfig(YamlReader::fromString("{horizon: 3}", "mpc.yaml"), c), InputError);
+  EXPECT_THROW(loadConfig(YamlReader::fromString("{threads: 0}", "mpc.yaml"), c), InputError);
   EXPECT_THROW(CollisionModel::fromYamlFile(kScenes + "/panda/panda.urdf", chain_), InputError);
 }
 

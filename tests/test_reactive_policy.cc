@@ -1,7 +1,7 @@
 // The baseline's reactive motion and the straight lines every method's Grasp uses, on the mock robot.
 #include <gtest/gtest.h>
 
-#include "controller/baseline/reactive_policy.h"
+#include "controller/motion/reactive_policy.h"
 #include "controller/robot/mock_robot.h"
 #include "controller/robot/panda_constants.h"
 

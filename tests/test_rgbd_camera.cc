@@ -6,9 +6,9 @@
 #include "controller/common/input_error.h"
 #include "controller/kinematics/kinematic_chain.h"
 #include "perception/point_cloud.h"
-#include "sim/rgbd_camera.h"
-#include "sim/scene_builder.h"
-#include "sim/sim_robot.h"
+#include "sim/mujoco/rgbd_camera.h"
+#include "sim/mjcf/scene_builder.h"
+#include "sim/mujoco/sim_robot.h"
 
 namespace handover {
 namespace {

@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "controller/common/input_error.h"
-#include "sim/scenario.h"
+#include "sim/scenario/scenario.h"
 
 namespace handover {
 namespace {

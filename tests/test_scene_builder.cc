@@ -2,9 +2,9 @@
 #include <gtest/gtest.h>
 
 #include "controller/common/input_error.h"
-#include "sim/scene_builder.h"
-#include "sim/scene_obstacles.h"
-#include "sim/world.h"
+#include "sim/mjcf/scene_builder.h"
+#include "sim/mujoco/scene_obstacles.h"
+#include "sim/mujoco/world.h"
 
 namespace handover {
 namespace {

@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "controller/kinematics/kinematic_chain.h"
-#include "sim/scene_builder.h"
-#include "sim/sim_robot.h"
+#include "sim/mjcf/scene_builder.h"
+#include "sim/mujoco/sim_robot.h"
 
 namespace handover {
 namespace {

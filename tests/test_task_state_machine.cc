@@ -3,7 +3,7 @@
 // grasps retried), Drop and home.
 #include <gtest/gtest.h>
 
-#include "controller/baseline/reactive_policy.h"
+#include "controller/motion/reactive_policy.h"
 #include "controller/kinematics/inverse_kinematics.h"
 #include "controller/robot/mock_robot.h"
 #include "controller/robot/panda_constants.h"
@@ -170,11 +170,11 @@ TEST(TaskStateMachine, GivesUpOnAGraspItCannotApproachAndTakesAnother) {
 
 TEST(TaskStateMachine, ConfigErrorsNameTheKey) {
   TaskConfig c;
-  EXPECT_THROW(load(YamlReader::fromString("standoff_m: 2\n", "task.yaml"), c), InputError);
-  EXPECT_THROW(load(YamlReader::fromString("standof_m: 0.1\n", "task.yaml"), c), InputError);
-  EXPECT_THROW(load(YamlReader::fromString("workspace_min: [1, 1, 1]\nworkspace_max: [0, 0, 0]\n", "task.yaml"), c), InputError);
+  EXPECT_THROW(loadConfig(YamlReader::fromString("standoff_m: 2\n", "task.yaml"), c), InputError);
+  EXPECT_THROW(loadConfig(YamlReader::fromString("standof_m: 0.1\n", "task.yaml"), c), InputError);
+  EXPECT_THROW(loadConfig(YamlReader::fromString("workspace_min: [1, 1, 1]\nworkspace_max: [0, 0, 0]\n", "task.yaml"), c), InputError);
   TaskConfig fresh;
-  load(YamlReader::fromString("standoff_m: 0.12\n", "task.yaml"), fresh);
+  loadConfig(YamlReader::fromString("standoff_m: 0.12\n", "task.yaml"), fresh);
   EXPECT_EQ(fresh.standoff_m, 0.12);
 }
 

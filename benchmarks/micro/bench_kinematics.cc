@@ -4,7 +4,7 @@
 #include <random>
 
 #include "controller/kinematics/kinematic_chain.h"
-#include "sim/scene_builder.h"
+#include "sim/mjcf/scene_builder.h"
 
 namespace handover {
 namespace {

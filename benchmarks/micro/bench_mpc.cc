@@ -5,15 +5,15 @@
 #include "controller/mpc/cost_factory.h"
 #include "controller/mpc/mppi.h"
 #include "controller/robot/panda_constants.h"
-#include "controller/task/line_proposal.h"
-#include "sim/scene_builder.h"
+#include "controller/motion/line_proposal.h"
+#include "sim/mjcf/scene_builder.h"
 
 namespace handover {
 namespace {
 
 struct Problem {
   KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenesDir()));
-  CollisionModel collision = CollisionModel::fromYamlFile(scenesDir() + "/panda/collision_spheres.yaml", chain);
+  CollisionModel collision = CollisionModel::fromYamlFile(collisionSpheresPath(scenesDir()), chain);
   MpcGoals goals;
   Problem() {
     Pose goal = chain.tipPose(pandaHome());
@@ -102,7 +102,7 @@ BENCHMARK(BM_RolloutStepKinematics);
 void BM_CostTerm(benchmark::State& state) {
   Problem p;
   RolloutKinematics kin(p.chain, p.collision);
-  const auto terms = makeCostTerms(nullptr, kin, p.chain.limits());
+  const auto terms = makeCostTerms(CostsConfig{}, kin, p.chain.limits());
   const CostTerm& term = *terms.at(state.range(0));
   auto k = std::make_unique<StepKinematics<simd::vf>>();
   for (int j = 0; j < kDof; ++j) {

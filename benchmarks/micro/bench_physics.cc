@@ -1,8 +1,8 @@
 // Physics steps per second of the robot scene: the Panda holding home through SimRobot at 1 kHz.
 #include <benchmark/benchmark.h>
 
-#include "sim/scene_builder.h"
-#include "sim/sim_robot.h"
+#include "sim/mjcf/scene_builder.h"
+#include "sim/mujoco/sim_robot.h"
 
 namespace handover {
 namespace {

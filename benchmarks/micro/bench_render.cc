@@ -1,9 +1,9 @@
 // RGBD frame time (colour + depth + segmentation) of the default scene at 640x360 and 1280x720.
 #include <benchmark/benchmark.h>
 
-#include "sim/rgbd_camera.h"
-#include "sim/scene_builder.h"
-#include "sim/sim_robot.h"
+#include "sim/mujoco/rgbd_camera.h"
+#include "sim/mjcf/scene_builder.h"
+#include "sim/mujoco/sim_robot.h"
 
 namespace handover {
 namespace {

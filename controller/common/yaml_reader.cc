@@ -72,6 +72,17 @@ void YamlReader::read(const std::string& key, int& value, int min, int max) cons
   value = v;
 }
 
+void YamlReader::read(const std::string& key, std::uint64_t& value, std::uint64_t max) const {
+  YAML::Node n = get(key);
+  if (!n) return;
+  std::uint64_t v = 0;
+  // yaml-cpp wraps negative numbers around: refuse a sign.
+  if (!n.IsScalar() || n.Scalar().find('-') != std::string::npos || !YAML::convert<std::uint64_t>::decode(n, v))
+    fail(key, "expected a non-negative integer");
+  if (v > max) fail(key, "value " + std::to_string(v) + " outside [0, " + std::to_string(max) + "]");
+  value = v;
+}
+
 void YamlReader::read(const std::string& key, bool& value) const {
   YAML::Node n = get(key);
   if (!n) return;
@@ -90,7 +101,8 @@ void YamlReader::read(const std::string& key, std::string& value) const {
 void YamlReader::read(const std::string& key, std::vector<double>& value, size_t min_size, double min, double max) const {
   YAML::Node n = get(key);
   if (!n) return;
-  if (!n.IsSequence() || n.size() < min_size) fail(key, "expected a list of at least " + std::to_string(min_size) + " numbers");
+  if (!n.IsSequence() || n.size() < min_size)
+    fail(key, min_size ? "expected a list of at least " + std::to_string(min_size) + " numbers" : "expected a list of numbers");
   std::vector<double> out;
   for (const YAML::Node& item : n) {
     double v = 0;

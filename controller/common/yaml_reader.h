@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <set>
 #include <string>
@@ -25,6 +26,7 @@ class YamlReader {
   // Each read leaves `value` untouched when the key is absent.
   void read(const std::string& key, double& value, double min, double max) const;
   void read(const std::string& key, int& value, int min, int max) const;
+  void read(const std::string& key, std::uint64_t& value, std::uint64_t max) const;
   void read(const std::string& key, bool& value) const;
   void read(const std::string& key, std::string& value) const;
   void read(const std::string& key, std::vector<double>& value, size_t min_size, double min, double max) const;
@@ -35,7 +37,7 @@ class YamlReader {
   void read(const std::string& key, std::array<double, N>& value, double min, double max) const {
     if (!has(key)) return;
     std::vector<double> v;
-    read(key, v, N, min, max);
+    read(key, v, 0, min, max);
     if (v.size() != N) fail(key, "expected " + std::to_string(N) + " numbers");
     std::copy(v.begin(), v.end(), value.begin());
   }

@@ -1,5 +1,7 @@
 #include "controller/kinematics/inverse_kinematics.h"
 
+#include "controller/kinematics/resolved_rate.h"
+
 namespace handover {
 
 IkResult solveIk(const KinematicChain& chain, const Pose& T_target, const Vec7& q_seed, const IkOptions& o) {
@@ -25,8 +27,7 @@ IkResult solveIk(const KinematicChain& chain, const Pose& T_target, const Vec7& 
     // Weight rotation into metres so both errors shrink together.
     e.tail<3>() *= o.rotation_weight;
     J.bottomRows<3>() *= o.rotation_weight;
-    const Eigen::Matrix<double, 6, 6> A = J * J.transpose() + o.damping * o.damping * Eigen::Matrix<double, 6, 6>::Identity();
-    Vec7 dq = J.transpose() * A.ldlt().solve(e);
+    Vec7 dq = dampedLeastSquares(J, e, o.damping);
     const double largest = dq.cwiseAbs().maxCoeff();
     if (largest > o.max_step) dq *= o.max_step / largest;
     r.q = (r.q + dq).cwiseMax(lo).cwiseMin(hi);

@@ -1,11 +1,11 @@
 #pragma once
 // Configuration of the sampling-based MPC (MPPI, as STORM runs it). Defaults: STORM's problem size and
-// update rule, the paper's weights. Loaded from YAML (scenes/config/mpc.yaml documents every key).
+// update rule, the paper's weights. Loaded from YAML (scenes/config/defaults.yaml documents every key).
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "controller/common/yaml_reader.h"
+#include "controller/common/config_fields.h"
 
 namespace handover {
 
@@ -27,6 +27,6 @@ struct MppiConfig {
   int threads = 1;                 // rollouts split over this many threads; results do not depend on it
 };
 
-void load(const YamlReader& r, MppiConfig& c);
+void fields(ConfigFields& f, MppiConfig& c);
 
 }  // namespace handover

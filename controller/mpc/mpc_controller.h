@@ -5,7 +5,7 @@
 #include <functional>
 #include <vector>
 
-#include "controller/mpc/acceleration_integrator.h"
+#include "controller/robot/acceleration_integrator.h"
 #include "controller/mpc/mppi.h"
 #include "controller/robot/robot_state.h"
 

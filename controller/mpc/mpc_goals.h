@@ -3,19 +3,10 @@
 #include <optional>
 #include <vector>
 
+#include "controller/collision/obstacles.h"
 #include "controller/common/types.h"
 
 namespace handover {
-
-struct SphereObstacle {
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  double radius = 0.0;
-};
-
-struct BoxObstacle {  // axis-aligned in the base frame
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();
-};
 
 struct MpcGoals {
   std::vector<Pose> tcp_goals;            // TCP goal set in the base frame (one pose: a single goal)

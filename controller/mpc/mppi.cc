@@ -26,7 +26,7 @@ std::vector<double> smoothCurve(const std::vector<double>& knots, int n) {
 
 }  // namespace
 
-Mppi::Mppi(const KinematicChain& chain, const CollisionModel& collision, const MppiConfig& config, const YamlReader* costs)
+Mppi::Mppi(const KinematicChain& chain, const CollisionModel& collision, const MppiConfig& config, const CostsConfig& costs)
     : config_(config), kin_(chain, collision), terms_(makeCostTerms(costs, kin_, chain.limits())),
       acc_limit_(config.acceleration_scale * chain.limits().ddq_max),
       blocks_((config.particles + simd::kLanes - 1) / simd::kLanes) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "controller/kinematics/kinematic_chain.h"
+#include "controller/mpc/cost_factory.h"
 #include "controller/mpc/cost_term.h"
 #include "controller/mpc/mpc_config.h"
 #include "controller/mpc/worker_pool.h"
@@ -20,7 +21,7 @@ namespace handover {
 class Mppi {
  public:
   Mppi(const KinematicChain& chain, const CollisionModel& collision, const MppiConfig& config,
-       const YamlReader* costs = nullptr);
+       const CostsConfig& costs = {});
 
   // One optimisation iteration from the state at the start of the plan.
   void iterate(const Vec7& q, const Vec7& dq, const MpcGoals& goals);

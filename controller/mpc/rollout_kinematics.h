@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "controller/mpc/collision_model.h"
-#include "controller/mpc/simd.h"
+#include "controller/collision/collision_model.h"
+#include "controller/common/simd.h"
 
 namespace handover {
 

@@ -2,6 +2,7 @@
 // Detects the human pushing the object into the gripper (or the gripper touching it) from the robot's
 // own signals. The paper learns it (a temporal conv net on F/T and joint signals); the first
 // implementation is a threshold on the wrist force (ForceThresholdContact).
+#include "controller/common/config_fields.h"
 #include "controller/robot/robot_state.h"
 
 namespace handover {
@@ -19,6 +20,10 @@ struct ForceThresholdConfig {
   double force_threshold_n = 4.0;  // change of the external force since reset
   int consecutive = 5;             // periods above threshold before it fires (rejects single-sample spikes)
 };
+inline void fields(ConfigFields& f, ForceThresholdConfig& c) {
+  f.field("force_threshold_n", c.force_threshold_n, 0.01, 1000);
+  f.field("consecutive", c.consecutive, 1, 1000);
+}
 
 class ForceThresholdContact final : public ContactDetector {
  public:

@@ -2,18 +2,19 @@
 
 #include <algorithm>
 
+#include "controller/geometry/pose_distance.h"
+
 namespace handover {
 
-void load(const YamlReader& r, GraspSelectionConfig& c) {
-  r.read("w_score", c.w_score, 0, 1e4);
-  r.read("min_score", c.min_score, 0, 1);
-  r.read("w_prev", c.w_prev, 0, 1e4);
-  r.read("w_home", c.w_home, 0, 1e4);
-  r.read("w_reach", c.w_reach, 0, 1e4);
-  r.read("reach_scale", c.reach_scale, 1e-6, 10);
-  r.read("min_reachability", c.min_reachability, -10, 10);
-  r.read("rotation_weight", c.rotation_weight, 0, 10);
-  r.finish();
+void fields(ConfigFields& f, GraspSelectionConfig& c) {
+  f.field("w_score", c.w_score, 0, 1e4);
+  f.field("min_score", c.min_score, 0, 1);
+  f.field("w_prev", c.w_prev, 0, 1e4);
+  f.field("w_home", c.w_home, 0, 1e4);
+  f.field("w_reach", c.w_reach, 0, 1e4);
+  f.field("reach_scale", c.reach_scale, 1e-6, 10);
+  f.field("min_reachability", c.min_reachability, -10, 10);
+  f.field("rotation_weight", c.rotation_weight, 0, 10);
 }
 
 GraspSelector::GraspSelector(const GraspSelectionConfig& config, const ReachabilityModel* reachability,

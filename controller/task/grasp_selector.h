@@ -9,8 +9,8 @@
 #include <optional>
 #include <vector>
 
-#include "controller/common/yaml_reader.h"
-#include "controller/task/grasp.h"
+#include "controller/common/config_fields.h"
+#include "perception/grasp.h"
 #include "controller/task/reachability.h"
 
 namespace handover {
@@ -22,7 +22,7 @@ struct GraspSelectionConfig {
   double min_reachability = 0.02;           // with a model: below this a grasp is not considered
   double rotation_weight = 0.2;             // m per rad in d(., .)
 };
-void load(const YamlReader& r, GraspSelectionConfig& c);
+void fields(ConfigFields& f, GraspSelectionConfig& c);
 
 class GraspSelector {
  public:

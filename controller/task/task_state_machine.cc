@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "controller/geometry/pose_distance.h"
+
 namespace handover {
 namespace {
 constexpr double kDegToRad = 3.14159265358979323846 / 180;
@@ -23,33 +25,32 @@ const char* taskStateName(TaskState s) {
   return "?";
 }
 
-void load(const YamlReader& r, TaskConfig& c) {
-  r.read("standoff_m", c.standoff_m, 0.02, 0.5);
-  r.read("workspace_min", c.workspace_min);
-  r.read("workspace_max", c.workspace_max);
-  r.read("still_radius", c.still_radius, 0.001, 0.5);
-  r.read("still_time", c.still_time, 0, 10);
-  r.read("hand_lost_s", c.hand_lost_s, 0.01, 10);
-  r.read("standoff_position", c.standoff_position, 0.001, 0.2);
-  r.read("standoff_angle_deg", c.standoff_angle_deg, 0.1, 90);
-  r.read("grasp_position", c.grasp_position, 0.001, 0.1);
-  r.read("grasp_angle_deg", c.grasp_angle_deg, 0.1, 90);
-  r.read("line_speed", c.line_speed, 0.01, 1);
-  r.read("close_speed", c.close_speed, 0.01, 0.2);
-  r.read("close_force", c.close_force, 1, 100);
-  r.read("hold_after_close_s", c.hold_after_close_s, 0, 5);
-  r.read("stall_s", c.stall_s, 0.1, 10);
-  r.read("approach_stall_s", c.approach_stall_s, 0.1, 60);
-  r.read("avoid_grasp_s", c.avoid_grasp_s, 0, 60);
-  r.read("missed_width", c.missed_width, 0, 0.08);
-  r.read("grasp_smoothing", c.grasp_smoothing, 0, 0.99);
-  r.read("max_goal_set", c.max_goal_set, 1, 64);
-  r.read("goal_set_separation", c.goal_set_separation, 0, 1);
-  r.read("place_position", c.place_position);
-  r.read("joint_goal_tolerance", c.joint_goal_tolerance, 1e-4, 1);
-  r.read("open_width", c.open_width, 0.01, 0.08);
-  r.finish();
-  if ((c.workspace_min.array() >= c.workspace_max.array()).any()) r.fail("workspace_min", "must be below workspace_max");
+void fields(ConfigFields& f, TaskConfig& c) {
+  f.field("standoff_m", c.standoff_m, 0.02, 0.5);
+  f.field("workspace_min", c.workspace_min, -10, 10);
+  f.field("workspace_max", c.workspace_max, -10, 10);
+  f.field("still_radius", c.still_radius, 0.001, 0.5);
+  f.field("still_time", c.still_time, 0, 10);
+  f.field("hand_lost_s", c.hand_lost_s, 0.01, 10);
+  f.field("standoff_position", c.standoff_position, 0.001, 0.2);
+  f.field("standoff_angle_deg", c.standoff_angle_deg, 0.1, 90);
+  f.field("grasp_position", c.grasp_position, 0.001, 0.1);
+  f.field("grasp_angle_deg", c.grasp_angle_deg, 0.1, 90);
+  f.field("line_speed", c.line_speed, 0.01, 1);
+  f.field("close_speed", c.close_speed, 0.01, 0.2);
+  f.field("close_force", c.close_force, 1, 100);
+  f.field("hold_after_close_s", c.hold_after_close_s, 0, 5);
+  f.field("stall_s", c.stall_s, 0.1, 10);
+  f.field("approach_stall_s", c.approach_stall_s, 0.1, 60);
+  f.field("avoid_grasp_s", c.avoid_grasp_s, 0, 60);
+  f.field("missed_width", c.missed_width, 0, 0.08);
+  f.field("grasp_smoothing", c.grasp_smoothing, 0, 0.99);
+  f.field("max_goal_set", c.max_goal_set, 1, 64);
+  f.field("goal_set_separation", c.goal_set_separation, 0, 1);
+  f.field("place_position", c.place_position, -2, 2);
+  f.field("joint_goal_tolerance", c.joint_goal_tolerance, 1e-4, 1);
+  f.field("open_width", c.open_width, 0.01, 0.08);
+  f.require((c.workspace_min.array() < c.workspace_max.array()).all(), "workspace_min", "must be below workspace_max");
 }
 
 TaskStateMachine::TaskStateMachine(const TaskConfig& config, GraspSelector& selector, ContactDetector& contact,

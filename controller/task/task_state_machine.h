@@ -18,12 +18,13 @@
 #include <string>
 #include <vector>
 
-#include "controller/common/yaml_reader.h"
+#include "controller/common/config_fields.h"
 #include "controller/robot/gripper.h"
 #include "controller/robot/robot_state.h"
 #include "controller/task/contact_detector.h"
+#include "controller/motion/motion_request.h"
 #include "controller/task/grasp_selector.h"
-#include "controller/task/hand_observation.h"
+#include "perception/hand_observation.h"
 
 namespace handover {
 
@@ -59,15 +60,7 @@ struct TaskConfig {
   double joint_goal_tolerance = 0.06;  // rad, max over joints
   double open_width = 0.08;
 };
-void load(const YamlReader& r, TaskConfig& c);
-
-// What the arm should do now.
-struct MotionRequest {
-  enum class Kind { kHold, kJointGoal, kPoseGoals, kLine } kind = Kind::kHold;
-  std::vector<Pose> tcp_goals;  // kPoseGoals (one, or the goal set), kLine (the line's end)
-  Vec7 q_goal = Vec7::Zero();   // kJointGoal
-  bool avoid_hand = true;       // the hand and occlusion costs apply (not while grasping)
-};
+void fields(ConfigFields& f, TaskConfig& c);
 
 struct TaskTimes {             // s of robot time when each first happened, -1 if not yet
   double approach_started = -1;

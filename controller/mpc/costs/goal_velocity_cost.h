@@ -2,8 +2,9 @@
 // Settling at the goal (STORM's hinged zero-velocity term): near the nearest TCP goal, joint speed costs
 //   weight * sum_j dq_j^2 * max(0, 1 - distance / radius),
 // so that the arm stops instead of drifting along its null space once the TCP is there.
+#include "controller/common/config_fields.h"
 #include "controller/mpc/cost_term.h"
-#include "controller/mpc/costs/geometry.h"
+#include "controller/geometry/primitive_distance.h"
 
 namespace handover {
 
@@ -11,6 +12,10 @@ struct GoalVelocityCostConfig {
   double weight = 50.0;
   double radius = 0.15;  // m
 };
+inline void fields(ConfigFields& f, GoalVelocityCostConfig& c) {
+  f.field("weight", c.weight, 0, 1e9);
+  f.field("radius", c.radius, 1e-3, 10);
+}
 
 class GoalVelocityCost final : public CostTermT<GoalVelocityCost> {
  public:

@@ -1,5 +1,6 @@
 #pragma once
 // Joint-space L2 goal (Drop, going home): weight * sum_j (q_j - q_goal_j)^2.
+#include "controller/common/config_fields.h"
 #include "controller/mpc/cost_term.h"
 
 namespace handover {
@@ -7,6 +8,9 @@ namespace handover {
 struct JointGoalCostConfig {
   double weight = 100.0;
 };
+inline void fields(ConfigFields& f, JointGoalCostConfig& c) {
+  f.field("weight", c.weight, 0, 1e9);
+}
 
 class JointGoalCost final : public CostTermT<JointGoalCost> {
  public:

@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "controller/kinematics/joint_limits.h"
+#include "controller/common/config_fields.h"
 #include "controller/mpc/cost_term.h"
 
 namespace handover {
@@ -12,6 +13,10 @@ struct JointLimitCostConfig {
   double weight = 5000.0;
   double shrink = 0.05;
 };
+inline void fields(ConfigFields& f, JointLimitCostConfig& c) {
+  f.field("weight", c.weight, 0, 1e9);
+  f.field("shrink", c.shrink, 0, 0.5);
+}
 
 class JointLimitCost final : public CostTermT<JointLimitCost> {
  public:

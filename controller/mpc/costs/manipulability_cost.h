@@ -1,6 +1,7 @@
 #pragma once
 // Manipulability, STORM's form: m = sqrt(det(J J^T)) (Yoshikawa's measure, the 6x6 form; the paper's
 // |J^T J| is singular for a 7-DoF arm), cost weight * max(0, threshold - m) / threshold.
+#include "controller/common/config_fields.h"
 #include "controller/mpc/cost_term.h"
 
 namespace handover {
@@ -9,6 +10,10 @@ struct ManipulabilityCostConfig {
   double weight = 30.0;
   double threshold = 0.03;
 };
+inline void fields(ConfigFields& f, ManipulabilityCostConfig& c) {
+  f.field("weight", c.weight, 0, 1e9);
+  f.field("threshold", c.threshold, 1e-6, 1);
+}
 
 class ManipulabilityCost final : public CostTermT<ManipulabilityCost> {
  public:

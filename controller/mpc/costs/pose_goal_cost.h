@@ -2,8 +2,9 @@
 // Goal pose distance (paper Eq. pose), as the minimum over a goal set (Eq. cost-goal):
 //   weight * min_g ( alpha_rot ||I - R_g^T R_t||_F + alpha_pos ||R_g^T (d_t - d_g)|| ).
 // ||I - M||_F = sqrt(6 - 2 trace(M)) for a rotation M, and the rotation does not change the second norm.
+#include "controller/common/config_fields.h"
 #include "controller/mpc/cost_term.h"
-#include "controller/mpc/costs/geometry.h"
+#include "controller/geometry/primitive_distance.h"
 
 namespace handover {
 
@@ -12,6 +13,11 @@ struct PoseGoalCostConfig {
   double alpha_rot = 70.0;   // paper: alpha_1
   double alpha_pos = 220.0;  // paper: alpha_2
 };
+inline void fields(ConfigFields& f, PoseGoalCostConfig& c) {
+  f.field("weight", c.weight, 0, 1e9);
+  f.field("alpha_rot", c.alpha_rot, 0, 1e6);
+  f.field("alpha_pos", c.alpha_pos, 0, 1e6);
+}
 
 class PoseGoalCost final : public CostTermT<PoseGoalCost> {
  public:

@@ -1,14 +1,18 @@
 #pragma once
 // Self collision between spheres of the configured link pairs: weight * sum max(0, r_a + r_b - |c_a - c_b|),
 // each pair's bounding spheres tested first.
+#include "controller/common/config_fields.h"
 #include "controller/mpc/cost_term.h"
-#include "controller/mpc/costs/geometry.h"
+#include "controller/geometry/primitive_distance.h"
 
 namespace handover {
 
 struct SelfCollisionCostConfig {
   double weight = 5000.0;
 };
+inline void fields(ConfigFields& f, SelfCollisionCostConfig& c) {
+  f.field("weight", c.weight, 0, 1e9);
+}
 
 class SelfCollisionCost final : public CostTermT<SelfCollisionCost> {
  public:

@@ -5,8 +5,9 @@
 // bounding sphere of each group of nearby spheres on a link with many (RolloutKinematics::groups).
 #include <cstdint>
 
+#include "controller/common/config_fields.h"
 #include "controller/mpc/cost_term.h"
-#include "controller/mpc/costs/geometry.h"
+#include "controller/geometry/primitive_distance.h"
 
 namespace handover {
 
@@ -17,6 +18,11 @@ struct ObstacleCostConfig {
   // the TCP sits 5 cm beyond the hand's.
   double tcp_radius = -1.0;
 };
+inline void fields(ConfigFields& f, ObstacleCostConfig& c) {
+  f.field("weight", c.weight, 0, 1e9);
+  f.field("margin", c.margin, 0, 1);
+  f.field("tcp_radius", c.tcp_radius, -1, 1);
+}
 
 // Shape provides active(g); params(g): its parameters for this iteration as scalars (derived ones computed
 // once per call, held in registers); near2(p, P): the squared distance from a point to the shape's core
@@ -124,7 +130,7 @@ struct HandShape {
 
 // The capsule from the camera to the hand centre: the robot must not come between them.
 struct OcclusionShape {
-  double radius = 0.05;  // m
+  double radius = 0.05;  // m, of the capsule
   template <typename S>
   struct Params {
     geometry::Segment<S> segment;

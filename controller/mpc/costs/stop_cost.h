@@ -1,6 +1,7 @@
 #pragma once
 // Stop cost (STORM): the arm must be able to stop within the horizon,
 //   weight * sum_j max(0, |dq_j| - deceleration * time_left)^2.
+#include "controller/common/config_fields.h"
 #include "controller/mpc/cost_term.h"
 
 namespace handover {
@@ -9,6 +10,10 @@ struct StopCostConfig {
   double weight = 100.0;
   double deceleration = 1.5;  // rad/s^2
 };
+inline void fields(ConfigFields& f, StopCostConfig& c) {
+  f.field("weight", c.weight, 0, 1e9);
+  f.field("deceleration", c.deceleration, 1e-3, 100);
+}
 
 class StopCost final : public CostTermT<StopCost> {
  public:

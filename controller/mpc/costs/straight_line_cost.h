@@ -2,8 +2,9 @@
 // Straight-line cost (paper Eq. sl): weight * (1 - v_hat . g_hat), where v = J_v dq is the TCP velocity and
 // g points from the TCP to the nearest goal position. Zero while the TCP barely moves; it fades out linearly
 // within `fade_distance` of the goal, where turning in place to the goal orientation must stay cheap.
+#include "controller/common/config_fields.h"
 #include "controller/mpc/cost_term.h"
-#include "controller/mpc/costs/geometry.h"
+#include "controller/geometry/primitive_distance.h"
 
 namespace handover {
 
@@ -12,6 +13,11 @@ struct StraightLineCostConfig {
   double min_speed = 0.01;    // m/s below which the direction is undefined
   double fade_distance = 0.1; // m: full weight beyond it, zero at the goal
 };
+inline void fields(ConfigFields& f, StraightLineCostConfig& c) {
+  f.field("weight", c.weight, 0, 1e9);
+  f.field("min_speed", c.min_speed, 0, 10);
+  f.field("fade_distance", c.fade_distance, 1e-3, 10);
+}
 
 class StraightLineCost final : public CostTermT<StraightLineCost> {
  public:

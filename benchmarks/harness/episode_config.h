@@ -1,0 +1,34 @@
+#pragma once
+// Everything an episode is configured with, with defaults: the simulated episode (section `episode`),
+// the oracle perception (`oracle`) and the robot's pipeline (its sections, pipeline_config.h). Loaded
+// strictly from YAML; scenes/config/defaults.yaml holds every key at its default.
+#include <string>
+
+#include "controller/common/config_fields.h"
+#include "controller/pipeline/pipeline_config.h"
+#include "sim/oracle/oracle_perception.h"
+
+namespace handover {
+
+struct ModuleRate {
+  double rate_hz = 1;
+  double latency_s = 0;  // the output of a call at t is used from t + latency
+};
+void fields(ConfigFields& f, ModuleRate& c);
+
+struct EpisodeConfig {
+  double time_limit_s = 25.0;      // timeout (HandoverSim uses 13 s; the paper's baseline needs ~13 s)
+  double no_grasp_s = 4.0;         // presented hand with no usable grasp this long: no_grasp
+  ModuleRate body_tracking{15, 0.05};
+  ModuleRate grasp_generation{5, 0.15};  // segmentation (9 Hz) and grasp generation, as one delay
+  double tracker_noise = 0.003;          // m
+  double place_hold_distance = 0.1;      // m: at opening, the object must be this close to the TCP
+  OracleGraspConfig oracle;
+  PipelineConfig pipeline;               // the robot side
+};
+void fields(ConfigFields& f, EpisodeConfig& c);
+
+// InputError naming the file and the key path for an unknown key, a wrong type or a value out of range.
+EpisodeConfig loadEpisodeConfig(const std::string& path);
+
+}  // namespace handover

@@ -1,0 +1,67 @@
+#include "benchmarks/harness/episode_json.h"
+
+#include <cstdio>
+
+namespace handover {
+namespace {
+
+nlohmann::json statsJson(const Stats& s) {
+  return {{"mean", s.mean}, {"median", s.median}, {"p95", s.p95}, {"max", s.max}};
+}
+
+nlohmann::json orNull(double v) { return v >= 0 ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+nlohmann::json toJson(const EpisodeResult& r, bool timing) {
+  nlohmann::json events = nlohmann::json::array();
+  for (const HandoverEvent& e : r.events) events.push_back({{"time_s", e.time}, {"type", eventName(e.type)}, {"detail", e.detail}});
+  nlohmann::json contacts = nlohmann::json::array();
+  for (const ContactEpisode& c : r.contacts)
+    contacts.push_back({{"start_s", c.start}, {"end_s", c.end}, {"robot_links", c.robot_bodies},
+                        {"human_geoms", c.human_geoms}, {"peak_force_n", c.peak_force_n}});
+  nlohmann::json j = {
+      {"scenario", r.scenario},
+      {"method", r.method},
+      {"seed", r.seed},
+      {"success", r.success},
+      {"failure", r.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.failure)},
+      {"approach_time_s", orNull(r.approach_time_s)},
+      {"total_time_s", orNull(r.total_time_s)},
+      {"grasp_attempts", r.grasp_attempts},
+      {"tcp_speed", statsJson(r.tcp_speed)},
+      {"tcp_acc", statsJson(r.tcp_acc)},
+      {"tcp_jerk", statsJson(r.tcp_jerk)},
+      {"min_hand_distance_m", r.min_hand_distance_m},
+      {"occluded_fraction", r.occluded_fraction},
+      {"sim_time_s", r.sim_time_s},
+      {"rejected_commands", r.rejected_commands},
+      {"events", events},
+      {"robot_human_contacts", contacts},
+      {"task_log", r.task_log},
+  };
+  if (timing) {
+    nlohmann::json compute = nlohmann::json::object();
+    for (const ModuleTiming& m : r.compute)
+      compute[m.module] = {{"calls", m.ms.count}, {"mean_ms", m.ms.mean}, {"median_ms", m.ms.median}, {"max_ms", m.ms.max}};
+    j["compute"] = compute;
+    j["wall_time_s"] = r.wall_time_s;
+    j["sim_seconds_per_wall_second"] = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
+  }
+  return j;
+}
+
+std::string summaryLine(const EpisodeResult& r) {
+  char buf[256];
+  if (r.success)
+    std::snprintf(buf, sizeof(buf), "%s %s seed %llu: success, approach %.2f s, total %.2f s, %d attempt(s), jerk median %.2f m/s^3",
+                  r.scenario.c_str(), r.method.c_str(), static_cast<unsigned long long>(r.seed), r.approach_time_s,
+                  r.total_time_s, r.grasp_attempts, r.tcp_jerk.median);
+  else
+    std::snprintf(buf, sizeof(buf), "%s %s seed %llu: failure %s after %.2f s, %d attempt(s)", r.scenario.c_str(),
+                  r.method.c_str(), static_cast<unsigned long long>(r.seed), r.failure.c_str(), r.sim_time_s,
+                  r.grasp_attempts);
+  return buf;
+}
+
+}  // namespace handover

@@ -1,0 +1,228 @@
+#include "benchmarks/harness/episode_runner.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include "benchmarks/harness/delayed_queue.h"
+#include "benchmarks/harness/motion_metrics.h"
+#include "controller/collision/collision_model.h"
+#include "controller/common/scoped_timer.h"
+#include "controller/geometry/primitive_distance.h"
+#include "controller/pipeline/handover_pipeline.h"
+#include "perception/io/video_writer.h"
+#include "sim/mjcf/mjcf_xml.h"
+#include "sim/mujoco/rgbd_camera.h"
+#include "sim/mujoco/scene_obstacles.h"
+#include "sim/mujoco/sim_robot.h"
+#include "sim/oracle/oracle_perception.h"
+#include "sim/scenario/shape_distance.h"
+
+namespace handover {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Independent streams for the modules, all from the episode seed and the scenario's seed.
+uint64_t streamSeed(uint64_t seed, uint64_t scenario_seed, uint64_t stream) {
+  uint64_t x = seed * 0x9E3779B97F4A7C15ull ^ (scenario_seed + 0x632BE59BD9B4E019ull) * (stream + 1);
+  x ^= x >> 31;
+  return x * 0xBF58476D1CE4E5B9ull;
+}
+
+long ticksOf(double seconds, double period) { return std::lround(seconds / period); }
+
+std::string viewerCameraMjcf() {
+  const Eigen::Vector3d eye(0.95, -0.80, 0.70), target(0.50, 0.0, 0.30);
+  return "<mujoco><worldbody><camera name='viewer' pos='" + mjcf::vec(eye) + "' xyaxes='" + lookAtXyAxes(eye, target) +
+         "' fovy='55'/></worldbody></mujoco>";
+}
+
+}  // namespace
+
+EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_name, uint64_t seed,
+                         const EpisodeConfig& config, const EpisodeOptions& options) {
+  const auto wall_start = Clock::now();
+  const Method& method = methodByName(method_name);
+  const std::string scenes = scenesDir();
+
+  SceneConfig scene;
+  if (!options.record_path.empty()) scene.extra_mjcf.push_back(viewerCameraMjcf());
+  auto handover = HandoverWorld::create(scenario, scene);
+  World& world = handover->world();
+  const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenes));
+  const CollisionModel collision = CollisionModel::fromYamlFile(collisionSpheresPath(scenes), chain);
+  SimRobot robot(world, chain);
+  robot.configure();
+  robot.activate();
+  const double dt = robot.period();
+
+  OracleGraspSource grasp_source(*handover, config.oracle, streamSeed(seed, scenario.seed, 1));
+  OracleHandTracker tracker(*handover, config.tracker_noise, streamSeed(seed, scenario.seed, 2));
+
+  PipelineScene known;
+  known.table = boxObstacleFromGeom(world, "table_top");
+  known.camera = scene.camera.position;
+  HandoverPipeline pipeline(config.pipeline, method, chain, collision, robot, robot, known,
+                            streamSeed(seed, scenario.seed, 3) % 1000000007ull);
+  const TaskStateMachine& task = pipeline.task();
+
+  std::unique_ptr<RgbdCamera> camera;
+  std::unique_ptr<VideoWriter> video;
+  if (!options.record_path.empty()) {
+    RenderOptions render;
+    render.segmentation = false;
+    camera = std::make_unique<RgbdCamera>(world, "viewer", options.video_width, options.video_height, render);
+    video = std::make_unique<VideoWriter>(options.record_path, options.video_width, options.video_height, 30.0);
+  }
+
+  // Compute time per module call; the sinks are looked up once, not every tick.
+  std::map<std::string, std::vector<double>> ms;
+  std::vector<double>& ms_tracking = ms["body_tracking"];
+  std::vector<double>& ms_grasps = ms["grasp_generation"];
+  std::vector<double>& ms_physics = ms["physics"];
+  const char* trace = std::getenv("HANDOVER_TRACE");
+  const long trace_every = trace && trace[0] == '2' ? 20 : 250;
+  const long tracking_every = std::max(1L, ticksOf(1 / config.body_tracking.rate_hz, dt));
+  const long grasps_every = std::max(1L, ticksOf(1 / config.grasp_generation.rate_hz, dt));
+  const long tracking_latency = ticksOf(config.body_tracking.latency_s, dt);
+  const long grasps_latency = ticksOf(config.grasp_generation.latency_s, dt);
+  const long frame_every = ticksOf(1 / 30.0, dt);
+  const long limit = ticksOf(config.time_limit_s, dt);
+  DelayedQueue<HandObservation> hand_queue;
+  DelayedQueue<std::vector<GraspCandidate>> grasp_queue;
+
+  const std::vector<HandPrimitive> hand_shape = scenario.hand.posed(scenario.holdingWay().grip);
+  std::vector<Pose> frames;
+  std::vector<Eigen::Vector4d> robot_spheres(collision.spheres.size());  // base frame centre, radius
+  auto updateRobotSpheres = [&](const Vec7& q) {
+    chain.forward(q, frames);
+    for (const CollisionModel::Link& link : collision.links)
+      for (int s = link.first; s < link.first + link.count; ++s) {
+        robot_spheres[s].head<3>() = frames[link.frame] * Eigen::Vector3d(collision.spheres[s].head<3>());
+        robot_spheres[s][3] = collision.spheres[s][3];
+      }
+  };
+  MotionMetrics motion;
+  double min_hand_distance = std::numeric_limits<double>::infinity();
+  int occlusion_checks = 0, occluded = 0;
+
+  EpisodeResult result;
+  result.scenario = scenario.name;
+  result.method = method.name;
+  result.seed = seed;
+  RobotState state;
+  RgbdFrame frame;
+  bool opening_checked = false;
+
+  long k = 0;
+  for (; k <= limit; ++k) {
+    robot.read(state);
+    const double t = state.time;
+    if (k % tracking_every == 0) {
+      ScopedTimer timer(ms_tracking);
+      hand_queue.push(k + tracking_latency, tracker.observe(t));
+    }
+    if (k % grasps_every == 0) {
+      ScopedTimer timer(ms_grasps);
+      grasp_queue.push(k + grasps_latency, grasp_source.generate(t));
+    }
+    HandObservation hand;
+    while (hand_queue.pop(k, hand)) pipeline.onHand(hand);
+    std::vector<GraspCandidate> grasps;
+    while (grasp_queue.pop(k, grasps)) pipeline.onGrasps(t, grasps);
+    if (pipeline.update(state) != ReturnType::kOk) ++result.rejected_commands;
+    {
+      ScopedTimer timer(ms_physics);
+      world.step();
+    }
+
+    if (trace && k % trace_every == 0) {
+      const Pose T = robot.tcpPoseTruth();
+      const GripperState gs = robot.readOnce();
+      const ObjectContacts& oc = handover->monitor().objectContacts();
+      std::fprintf(stderr, "%6.2f %-14s tcp %.3f %.3f %.3f width %.4f%s%s%s%s F %.1f", t, taskStateName(task.state()),
+                   T.translation().x(), T.translation().y(), T.translation().z(), gs.width, gs.busy ? " busy" : "",
+                   oc.left_finger ? " L" : "", oc.right_finger ? " R" : "", oc.robot_other ? " other" : "",
+                   state.O_F_ext_hat_K.head<3>().norm());
+      const MotionRequest& request = pipeline.lastRequest();
+      if (!request.tcp_goals.empty()) {
+        const Pose& G = request.tcp_goals.front();
+        std::fprintf(stderr, " goal %.3f %.3f %.3f d %.3f ang %.1f n %zu", G.translation().x(), G.translation().y(), G.translation().z(),
+                     (G.translation() - T.translation()).norm(), Eigen::AngleAxisd(G.linear().transpose() * T.linear()).angle() * 57.3, request.tcp_goals.size());
+      }
+      std::fprintf(stderr, "\n");
+    }
+    // Metrics, from the robot's first move on.
+    const bool working = task.times().approach_started >= 0;
+    if (working) motion.add(robot.tcpPoseTruth().translation());
+    const bool distance_tick = working && k % 10 == 0, occlusion_tick = working && k % tracking_every == 0;
+    if (distance_tick || occlusion_tick) updateRobotSpheres(state.q);
+    const Pose T_palm = handover->human().palmPose();
+    if (distance_tick)
+      for (const Eigen::Vector4d& s : robot_spheres)
+        min_hand_distance = std::min(min_hand_distance, handDistance(hand_shape, T_palm, s.head<3>()) - s[3]);
+    if (occlusion_tick) {
+      bool blocked = false;
+      for (const Eigen::Vector4d& s : robot_spheres)
+        blocked = blocked || geometry::segmentSphereDistance(scene.camera.position, T_palm.translation(), s.head<3>(), s[3]) < 0;
+      ++occlusion_checks;
+      occluded += blocked;
+    }
+    if (video && k % frame_every == 0 && camera->capture(frame)) video->write(frame);
+
+    // Outcome.
+    const HandoverMonitor& monitor = handover->monitor();
+    if (!monitor.contacts().empty()) {
+      result.failure = "hand_contact";
+      break;
+    }
+    if (task.state() == TaskState::kDropOpen && !opening_checked) {
+      opening_checked = true;
+      const double gap = (handover->objectPose().translation() - robot.tcpPoseTruth().translation()).norm();
+      if (!monitor.released() || gap > config.place_hold_distance + scenario.object.boundingRadius()) {
+        result.failure = "object_drop";
+        break;
+      }
+    }
+    if (task.times().placed >= 0) {  // checked above: held by the robot alone, at the place pose
+      result.success = true;
+      break;
+    }
+    if (monitor.dropped()) {
+      result.failure = "object_drop";
+      break;
+    }
+    if (task.presentedWithoutGrasp(t) >= config.no_grasp_s) {
+      result.failure = "no_grasp";
+      break;
+    }
+  }
+  if (!result.success && result.failure.empty()) result.failure = "timeout";
+
+  const double t0 = handover->human().motion().handoverPoseTime();
+  const TaskTimes& times = task.times();
+  if (result.success) {
+    result.approach_time_s = times.closing_started - t0;
+    result.total_time_s = times.retreat_done - t0;
+  }
+  result.grasp_attempts = task.graspAttempts();
+  result.tcp_speed = motion.speed();
+  result.tcp_acc = motion.acceleration();
+  result.tcp_jerk = motion.jerk();
+  result.min_hand_distance_m = std::isfinite(min_hand_distance) ? min_hand_distance : -1;
+  result.occluded_fraction = occlusion_checks ? static_cast<double>(occluded) / occlusion_checks : 0;
+  result.events = handover->monitor().events();
+  result.contacts = handover->monitor().contacts();
+  for (const auto& [module, samples] : pipeline.computeTimes()) ms[module] = samples;
+  for (auto& [module, samples] : ms) result.compute.push_back({module, summarize(samples)});
+  result.sim_time_s = world.time();
+  result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  result.task_log = task.log();
+  return result;
+}
+
+}  // namespace handover

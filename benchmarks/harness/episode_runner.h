@@ -1,0 +1,55 @@
+#pragma once
+// One handover episode, headless and deterministic: a scenario, a method and a seed, run in simulated
+// time by a multi-rate loop. Physics, the robot servo, the task state machine and the motion policy run
+// every millisecond (the MPC re-plans every dt[0] = 20 ms inside its policy); body tracking and grasp
+// generation run at their configured rates, and their outputs reach the task after their latencies.
+//
+// Times (s), from t0 = when the human's hand reaches the handover pose (end of its scripted approach):
+//   approach_time: t0 -> the gripper starts closing in the attempt that succeeds;
+//   total_time:    t0 -> the robot, holding the object alone, is back at the standoff.
+// Success: the human released the object to the gripper, and the robot carried it to the place pose and
+// opened there without dropping it. Failures: hand_contact (any robot-human contact), object_drop (it
+// fell before being placed), no_grasp (a hand presented with no usable grasp for no_grasp_s), timeout.
+#include <string>
+#include <vector>
+
+#include "benchmarks/harness/episode_config.h"
+#include "benchmarks/harness/stats.h"
+#include "sim/scenario/handover_events.h"
+#include "sim/scenario/scenario.h"
+
+namespace handover {
+
+struct ModuleTiming {
+  std::string module;
+  Stats ms;  // wall-clock milliseconds per call
+};
+
+struct EpisodeResult {
+  std::string scenario, method;
+  uint64_t seed = 0;
+  bool success = false;
+  std::string failure;  // empty on success
+  double approach_time_s = -1, total_time_s = -1;
+  int grasp_attempts = 0;
+  Stats tcp_speed, tcp_acc, tcp_jerk;  // m/s, m/s^2, m/s^3 while the robot works (from Approach on)
+  double min_hand_distance_m = 0;      // robot collision spheres to the hand's surface
+  double occluded_fraction = 0;        // body-tracking frames with the camera-palm line blocked by the robot
+  std::vector<HandoverEvent> events;
+  std::vector<ContactEpisode> contacts;  // robot-human contact: links, human geoms, peak force
+  std::vector<ModuleTiming> compute;
+  double sim_time_s = 0, wall_time_s = 0;
+  int rejected_commands = 0;
+  std::string task_log;  // state transitions with times
+};
+
+struct EpisodeOptions {
+  std::string record_path;  // MP4 from a viewer camera; empty: no video
+  int video_width = 640, video_height = 360;
+};
+
+// Throws InputError for an unknown method or bad configuration.
+EpisodeResult runEpisode(const Scenario& scenario, const std::string& method, uint64_t seed,
+                         const EpisodeConfig& config, const EpisodeOptions& options = {});
+
+}  // namespace handover

@@ -1,0 +1,263 @@
+#include "benchmarks/harness/suite.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "benchmarks/harness/episode_json.h"
+#include "controller/pipeline/methods.h"
+#include "controller/common/input_error.h"
+#include "sim/mjcf/scene_builder.h"
+
+namespace handover {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct Config {
+  std::string scenario_path, scenario, method;
+  std::vector<nlohmann::json> results;  // in seed order
+  int successes() const {
+    int n = 0;
+    for (const auto& r : results) n += r["success"].get<bool>();
+    return n;
+  }
+};
+
+fs::path episodePath(const std::string& out, const Config& c, int seed) {
+  return fs::path(out) / "episodes" / c.scenario / c.method / ("seed_" + std::to_string(seed) + ".json");
+}
+
+void writeWhole(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
+std::string minutes(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
+  return buf;
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? NAN : s / v.size();
+}
+double stddev(const std::vector<double>& v) {
+  if (v.size() < 2) return v.empty() ? NAN : 0.0;
+  const double m = mean(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / (v.size() - 1));
+}
+
+struct Aggregate {
+  int configs = 0, episodes = 0, successes = 0;
+  std::vector<double> approach, total, jerk_median, speed_median, min_distance, occluded;
+  std::map<std::string, int> failures;
+  void add(const nlohmann::json& r) {
+    ++episodes;
+    jerk_median.push_back(r["tcp_jerk"]["median"].get<double>());
+    speed_median.push_back(r["tcp_speed"]["median"].get<double>());
+    min_distance.push_back(r["min_hand_distance_m"].get<double>());
+    occluded.push_back(r["occluded_fraction"].get<double>());
+    if (r["success"].get<bool>()) {
+      ++successes;
+      approach.push_back(r["approach_time_s"].get<double>());
+      total.push_back(r["total_time_s"].get<double>());
+    } else {
+      ++failures[r["failure"].get<std::string>()];
+    }
+  }
+};
+
+std::string fmt(double v, int digits = 2) {
+  if (std::isnan(v)) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
+  return buf;
+}
+
+void writeSummaries(const SuiteOptions& o, const std::vector<Config>& configs) {
+  std::map<std::string, Aggregate> by_method;
+  std::string per_config = "scenario,method,trials,successes,success_rate,approach_time_mean_s,approach_time_std_s,"
+                           "total_time_mean_s,total_time_std_s,jerk_median_mean\n";
+  for (const Config& c : configs) {
+    Aggregate a;
+    for (const auto& r : c.results) a.add(r);
+    Aggregate& m = by_method[c.method];
+    ++m.configs;
+    for (const auto& r : c.results) m.add(r);
+    per_config += c.scenario + "," + c.method + "," + std::to_string(a.episodes) + "," + std::to_string(a.successes) + "," +
+                  fmt(a.episodes ? double(a.successes) / a.episodes : NAN, 3) + "," + fmt(mean(a.approach)) + "," +
+                  fmt(stddev(a.approach)) + "," + fmt(mean(a.total)) + "," + fmt(stddev(a.total)) + "," +
+                  fmt(mean(a.jerk_median)) + "\n";
+  }
+  std::string csv = "method,configurations,episodes,successes,success_rate,approach_time_mean_s,approach_time_std_s,"
+                    "total_time_mean_s,total_time_std_s,tcp_speed_median_mean,tcp_jerk_median_mean,min_hand_distance_mean_m,"
+                    "occluded_fraction_mean,failures\n";
+  std::string md = "# " + o.suite + " suite\n\nUp to " + std::to_string(o.max_trials) + " trials per configuration, until " +
+                   std::to_string(o.successes) + " successes. Times over successful episodes (mean +- std), from the "
+                   "moment the human's hand reaches the handover pose.\n\n"
+                   "| method | success | approach time (s) | total time (s) | TCP speed median (m/s) | jerk median (m/s^3) | "
+                   "min hand distance (m) | occluded | failures |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const std::string& name : o.methods) {
+    const auto it = by_method.find(name);
+    if (it == by_method.end()) continue;
+    const Aggregate& a = it->second;
+    std::string failures;
+    for (const auto& [f, n] : a.failures) failures += (failures.empty() ? "" : " ") + f + ":" + std::to_string(n);
+    const double rate = a.episodes ? double(a.successes) / a.episodes : NAN;
+    csv += name + "," + std::to_string(a.configs) + "," + std::to_string(a.episodes) + "," + std::to_string(a.successes) + "," +
+           fmt(rate, 3) + "," + fmt(mean(a.approach)) + "," + fmt(stddev(a.approach)) + "," + fmt(mean(a.total)) + "," +
+           fmt(stddev(a.total)) + "," + fmt(mean(a.speed_median), 3) + "," + fmt(mean(a.jerk_median), 3) + "," +
+           fmt(mean(a.min_distance), 3) + "," + fmt(mean(a.occluded), 3) + "," + failures + "\n";
+    md += "| " + name + " | " + fmt(100 * rate, 1) + "% (" + std::to_string(a.successes) + "/" + std::to_string(a.episodes) +
+          ") | " + fmt(mean(a.approach)) + " +- " + fmt(stddev(a.approach)) + " | " + fmt(mean(a.total)) + " +- " +
+          fmt(stddev(a.total)) + " | " + fmt(mean(a.speed_median), 3) + " | " + fmt(mean(a.jerk_median), 3) + " | " +
+          fmt(mean(a.min_distance), 3) + " | " + fmt(mean(a.occluded), 3) + " | " + failures + " |\n";
+  }
+  writeWhole(fs::path(o.out) / "summary.csv", csv);
+  writeWhole(fs::path(o.out) / "summary.md", md);
+  writeWhole(fs::path(o.out) / "configurations.csv", per_config);
+}
+
+}  // namespace
+
+std::string suiteNames() { return "location, rotation, household, smoke"; }
+
+std::vector<std::string> suiteScenarios(const std::string& suite, const std::string& scenes_dir) {
+  std::string prefix;
+  if (suite == "location") prefix = "location_";
+  else if (suite == "rotation") prefix = "rotation_";
+  else if (suite == "household") prefix = "household_";
+  else if (suite == "smoke")
+    return {scenes_dir + "/scenarios/location_cracker_box_center_bottom.yaml",
+            scenes_dir + "/scenarios/location_pepper_bottle_center_lying.yaml"};
+  else
+    throw InputError("--suite", suite, "unknown suite (known: " + suiteNames() + ")");
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(scenes_dir + "/scenarios"))
+    if (e.path().extension() == ".yaml" && e.path().filename().string().rfind(prefix, 0) == 0) files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+SuiteReport runSuite(const SuiteOptions& options, const EpisodeConfig& config) {
+  SuiteOptions o = options;
+  if (o.methods.empty())
+    for (const Method& m : allMethods()) o.methods.push_back(m.name);
+  for (const std::string& m : o.methods) methodByName(m, "--methods");
+  const std::string scenes = scenesDir();
+  std::vector<Scenario> scenarios;
+  std::vector<Config> configs;
+  for (const std::string& path : suiteScenarios(o.suite, scenes)) scenarios.push_back(loadScenario(path, scenes));
+  for (const Scenario& s : scenarios)
+    for (const std::string& m : o.methods) configs.push_back({s.source, s.name, m, {}});
+
+  SuiteReport report;
+  // Reuse finished episodes, in seed order, as far as they go.
+  for (Config& c : configs) {
+    for (int seed = 1; seed <= o.max_trials && c.successes() < o.successes; ++seed) {
+      const fs::path p = episodePath(o.out, c, seed);
+      if (!fs::exists(p)) break;
+      std::ifstream in(p);
+      try {
+        c.results.push_back(nlohmann::json::parse(in));
+      } catch (const nlohmann::json::exception&) {
+        break;  // unreadable: run it again
+      }
+      ++report.episodes_reused;
+    }
+  }
+
+  std::mutex mutex;
+  size_t next = 0;
+  int done_episodes = 0, ok = 0, failed = 0;
+  double busy_wall = 0;
+  const auto start = Clock::now();
+  auto finished = [&](const Config& c) { return c.successes() >= o.successes || static_cast<int>(c.results.size()) >= o.max_trials; };
+  auto progress = [&] {
+    int remaining_configs = 0;
+    double trials_left = 0;
+    for (const Config& c : configs)
+      if (!finished(c)) {
+        ++remaining_configs;
+        // Expect about successes / rate more trials, within the cap.
+        const int need = o.successes - c.successes();
+        trials_left += std::min<double>(o.max_trials - c.results.size(), std::max(1, need));
+      }
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    const double per_episode = done_episodes ? busy_wall / done_episodes : 0;
+    const double eta = per_episode * trials_left / std::max(1, o.jobs);
+    std::fprintf(stderr, "\r[%s] %d episodes run (%d ok, %d failed), %d configurations left, elapsed %s, ~%s left   ",
+                 o.suite.c_str(), done_episodes, ok, failed, remaining_configs, minutes(elapsed).c_str(),
+                 done_episodes ? minutes(eta).c_str() : "?");
+  };
+
+  auto worker = [&] {
+    for (;;) {
+      size_t index;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        while (next < configs.size() && finished(configs[next])) ++next;
+        if (next >= configs.size()) return;
+        index = next++;
+      }
+      Config& c = configs[index];  // this worker owns it now
+      const Scenario& scenario = scenarios[index / o.methods.size()];
+      while (!finished(c)) {
+        const int seed = static_cast<int>(c.results.size()) + 1;
+        const EpisodeResult r = runEpisode(scenario, c.method, seed, config);
+        const nlohmann::json j = toJson(r);
+        writeWhole(episodePath(o.out, c, seed), j.dump(2) + "\n");
+        std::lock_guard<std::mutex> lock(mutex);
+        c.results.push_back(j);
+        ++done_episodes;
+        ++report.episodes_run;
+        (r.success ? ok : failed) += 1;
+        busy_wall += r.wall_time_s;
+        report.wall_time_s += r.wall_time_s;
+        report.sim_time_s += r.sim_time_s;
+        if (o.progress) progress();
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  std::vector<std::exception_ptr> errors(std::max(1, o.jobs));
+  for (int i = 0; i < std::max(1, o.jobs); ++i)
+    threads.emplace_back([&, i] {
+      try {
+        worker();
+      } catch (...) {
+        errors[i] = std::current_exception();
+        std::lock_guard<std::mutex> lock(mutex);
+        next = configs.size();  // the others stop after their current episode
+      }
+    });
+  for (std::thread& t : threads) t.join();
+  if (o.progress && report.episodes_run) std::fprintf(stderr, "\n");
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  writeSummaries(o, configs);
+  return report;
+}
+
+}  // namespace handover

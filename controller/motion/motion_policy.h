@@ -1,0 +1,27 @@
+#pragma once
+// Turns the task's MotionRequest into a joint-velocity command each robot period. The methods differ
+// here: the MPC (mpc_policy.h) or the reactive baseline of Yang et al. 2021 (reactive_policy.h).
+#include <optional>
+
+#include "controller/mpc/mpc_goals.h"
+#include "controller/robot/robot_state.h"
+#include "controller/motion/motion_request.h"
+
+namespace handover {
+
+// What the arm must keep clear of, updated as perception updates.
+struct MotionObstacles {
+  std::optional<SphereObstacle> hand;
+  std::optional<Eigen::Vector3d> camera;  // with the hand: the occlusion capsule
+  std::optional<BoxObstacle> table;
+};
+
+class MotionPolicy {
+ public:
+  virtual ~MotionPolicy() = default;
+  // Start from the robot's commanded state (also after another policy drove the arm).
+  virtual void reset(const RobotState& state) = 0;
+  virtual JointVelocities update(const RobotState& state, const MotionRequest& request, const MotionObstacles& obstacles) = 0;
+};
+
+}  // namespace handover

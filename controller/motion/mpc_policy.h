@@ -1,0 +1,27 @@
+#pragma once
+// The MPC methods' motion: pose goals (one grasp's standoff, or the goal set) and joint goals go to the
+// MPC with the hand, occlusion and table costs; the blocking Grasp's straight lines and holds go to the
+// same line follower every method uses (ReactivePolicy), so methods differ only where the paper's do.
+// Each MPC step also evaluates a straight-line proposal toward the goal (line_proposal.h) as one particle.
+#include "controller/motion/line_proposal.h"
+#include "controller/motion/reactive_policy.h"
+#include "controller/mpc/mpc_controller.h"
+
+namespace handover {
+
+class MpcPolicy final : public MotionPolicy {
+ public:
+  // `mppi` and `chain` must outlive the policy.
+  MpcPolicy(Mppi& mppi, const KinematicChain& chain, const ReactiveConfig& line_config,
+            const LineProposalConfig& proposal, const Vec7& q_home, double robot_period);
+  void reset(const RobotState& state) override;
+  JointVelocities update(const RobotState& state, const MotionRequest& request, const MotionObstacles& obstacles) override;
+  int mpcIterations() const { return mpc_.iterations(); }
+
+ private:
+  MpcController mpc_;
+  ReactivePolicy line_;
+  bool mpc_active_ = false;
+};
+
+}  // namespace handover

@@ -1,0 +1,86 @@
+#include "controller/pipeline/handover_pipeline.h"
+
+#include "controller/common/input_error.h"
+#include "controller/common/scoped_timer.h"
+#include "controller/kinematics/inverse_kinematics.h"
+#include "controller/motion/mpc_policy.h"
+#include "controller/motion/reactive_policy.h"
+#include "controller/mpc/mppi.h"
+#include "controller/robot/panda_constants.h"
+
+namespace handover {
+namespace {
+
+Pose placePose(const Eigen::Vector3d& p) {
+  Pose T = Pose::Identity();
+  T.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();  // pointing down
+  T.translation() = p;
+  return T;
+}
+
+}  // namespace
+
+HandoverPipeline::HandoverPipeline(const PipelineConfig& config, const Method& method, const KinematicChain& chain,
+                                   const CollisionModel& collision, RobotHardware& robot, Gripper& gripper,
+                                   const PipelineScene& scene, std::uint64_t seed)
+    : config_(config),
+      method_(method),
+      robot_(robot),
+      reachability_(chain, defaultIkSeeds()),
+      selector_(config.selection, method.reachability ? &reachability_ : nullptr, chain.tipPose(pandaHome())),
+      contact_(config.contact) {
+  const Vec7 q_home = pandaHome();
+  const IkResult place = solveIk(chain, placePose(config.task.place_position), q_home);
+  if (!place.converged) throw InputError("task", "place_position", "not reachable with the TCP pointing down");
+  TaskConfig task_config = config.task;
+  task_config.goal_set = method.goal_set;
+  task_ = std::make_unique<TaskStateMachine>(task_config, selector_, contact_, gripper, q_home, place.q);
+
+  // The methods differ in their motion: the MPC, or the reactive baseline of Yang et al. 2021.
+  const double dt = robot.period();
+  if (method.mpc) {
+    MppiConfig mppi_config = config.mppi;
+    mppi_config.seed = seed;
+    mppi_ = std::make_unique<Mppi>(chain, collision, mppi_config, config.costs);
+    policy_ = std::make_unique<MpcPolicy>(*mppi_, chain, config.reactive, config.proposal, q_home, dt);
+  } else {
+    policy_ = std::make_unique<ReactivePolicy>(chain, config.reactive, q_home, dt, &collision);
+  }
+  obstacles_.table = scene.table;
+  obstacles_.camera = scene.camera;
+
+  ms_selection_ = &compute_ms_["grasp_selection"];
+  ms_task_ = &compute_ms_["task"];
+  ms_motion_ = &compute_ms_[method.mpc ? "motion_mpc" : "motion_reactive"];
+}
+
+HandoverPipeline::~HandoverPipeline() = default;
+
+void HandoverPipeline::onHand(const HandObservation& hand) {
+  task_->onHand(hand);
+  obstacles_.hand = SphereObstacle{hand.p_base_hand, config_.hand_sphere_radius};
+}
+
+void HandoverPipeline::onGrasps(double t, const std::vector<GraspCandidate>& grasps) {
+  ScopedTimer timer(*ms_selection_);
+  task_->onGrasps(t, grasps);
+}
+
+ReturnType HandoverPipeline::update(const RobotState& state) {
+  if (!started_) {
+    policy_->reset(state);  // from the robot's commanded state
+    started_ = true;
+  }
+  {
+    ScopedTimer timer(*ms_task_);
+    request_ = task_->update(state);
+  }
+  JointVelocities command;
+  {
+    ScopedTimer timer(*ms_motion_);
+    command = policy_->update(state, request_, obstacles_);
+  }
+  return robot_.write(command);
+}
+
+}  // namespace handover

@@ -1,0 +1,16 @@
+#include "controller/pipeline/pipeline_config.h"
+
+namespace handover {
+
+void fields(ConfigFields& f, PipelineConfig& c) {
+  section(f, "mppi", c.mppi);
+  section(f, "costs", c.costs);
+  section(f, "proposal", c.proposal);
+  section(f, "task", c.task);
+  section(f, "selection", c.selection);
+  section(f, "reactive", c.reactive);
+  section(f, "contact", c.contact);
+  f.section("obstacles", [&c](ConfigFields& o) { o.field("hand_sphere_radius", c.hand_sphere_radius, 0, 0.3); });
+}
+
+}  // namespace handover

@@ -1,0 +1,81 @@
+#include "sim/mjcf/handover_mjcf.h"
+
+#include <sstream>
+
+#include "sim/mjcf/human_names.h"
+#include "sim/mjcf/mjcf_xml.h"
+
+namespace handover {
+namespace {
+
+using mjcf::num;
+using mjcf::vec;
+
+std::string rgba(const std::array<double, 4>& c) {
+  return num(c[0]) + " " + num(c[1]) + " " + num(c[2]) + " " + num(c[3]);
+}
+
+const char* shapeName(ObjectPart::Shape s) {
+  switch (s) {
+    case ObjectPart::Shape::kBox: return "box";
+    case ObjectPart::Shape::kCylinder: return "cylinder";
+    case ObjectPart::Shape::kCapsule: return "capsule";
+    case ObjectPart::Shape::kSphere: return "sphere";
+  }
+  return "box";
+}
+
+std::string sizeText(const ObjectPart& p) {
+  switch (p.shape) {
+    case ObjectPart::Shape::kBox: return vec(p.size);
+    case ObjectPart::Shape::kCylinder:
+    case ObjectPart::Shape::kCapsule: return num(p.size.x()) + " " + num(p.size.y());
+    case ObjectPart::Shape::kSphere: return num(p.size.x());
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string objectMjcf(const ObjectSpec& object, const Pose& T_world_object) {
+  double volume = 0;
+  for (const ObjectPart& p : object.parts) volume += p.volume();
+  std::ostringstream x;
+  x << "<mujoco><worldbody><body name='" << human::kObjectBody << "' pos='" << vec(T_world_object.translation())
+    << "' quat='" << mjcf::quat(Eigen::Quaterniond(T_world_object.linear())) << "'>"
+    << "<freejoint name='" << human::kObjectJoint << "'/>";
+  for (size_t i = 0; i < object.parts.size(); ++i) {
+    const ObjectPart& p = object.parts[i];
+    x << "<geom name='object_" << i << "' type='" << shapeName(p.shape) << "' size='" << sizeText(p) << "' pos='"
+      << vec(p.T_object_part.translation()) << "' quat='" << mjcf::quat(Eigen::Quaterniond(p.T_object_part.linear()))
+      << "' mass='" << num(object.mass * p.volume() / volume) << "' rgba='" << rgba(object.rgba) << "'/>";
+  }
+  x << "</body></worldbody></mujoco>";
+  return x.str();
+}
+
+std::string humanHandMjcf(const HandModel& hand, const std::string& grip, const Pose& T_world_palm) {
+  std::ostringstream x;
+  x << "<mujoco><worldbody><body name='" << human::kHandBody << "' mocap='true' pos='" << vec(T_world_palm.translation())
+    << "' quat='" << mjcf::quat(Eigen::Quaterniond(T_world_palm.linear())) << "'>";
+  for (const HandPrimitive& p : hand.posed(grip)) {
+    x << "<geom name='human_" << p.name << "' rgba='" << rgba(hand.rgba) << "' ";
+    if (p.is_box)
+      x << "type='box' size='" << vec(p.half_extents) << "' pos='" << vec(p.centre) << "'/>";
+    else
+      x << "type='capsule' size='" << num(p.radius) << "' fromto='" << vec(p.from) << " " << vec(p.to) << "'/>";
+  }
+  x << "</body></worldbody><contact><exclude body1='" << human::kHandBody << "' body2='" << human::kObjectBody
+    << "'/></contact></mujoco>";
+  return x.str();
+}
+
+std::string gripWeldMjcf() {
+  // A stiff weld (time constant 2 timesteps at 1 kHz): under gravity it sags by micrometres.
+  std::ostringstream x;
+  x << "<mujoco><equality><weld name='" << human::kGripWeld << "' body1='" << human::kHandBody << "' body2='"
+    << human::kObjectBody << "' solref='0.002 1' solimp='0.99 0.999 0.001'/></equality></mujoco>";
+  return x.str();
+}
+
+}  // namespace handover

@@ -1,0 +1,135 @@
+// HandoverPipeline on the mock robot, no simulator: perception in, joint commands and gripper actions out
+// through the robot's interfaces, with each method's motion and grasp selection wired as named.
+#include <gtest/gtest.h>
+
+#include "controller/collision/collision_model.h"
+#include "controller/common/input_error.h"
+#include "controller/common/scenes_dir.h"
+#include "controller/pipeline/handover_pipeline.h"
+#include "controller/robot/mock_robot.h"
+#include "controller/robot/panda_constants.h"
+
+namespace handover {
+namespace {
+
+const std::string kScenes = HANDOVER_TEST_SCENES_DIR;
+
+// A top-down grasp in front of the robot (TCP z down).
+GraspCandidate topGrasp(const Eigen::Vector3d& p, int id) {
+  GraspCandidate g;
+  g.T_base_grasp.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  g.T_base_grasp.translation() = p;
+  g.score = 0.9;
+  g.id = id;
+  return g;
+}
+
+struct Rig {
+  explicit Rig(const std::string& method, PipelineConfig config = {})
+      : chain(KinematicChain::fromUrdfFile(pandaUrdfPath(kScenes))),
+        collision(CollisionModel::fromYamlFile(collisionSpheresPath(kScenes), chain)),
+        robot(chain, pandaHome()) {
+    robot.configure();
+    robot.activate();
+    PipelineScene scene;
+    scene.table = BoxObstacle{Eigen::Vector3d(0.5, 0, -0.02), Eigen::Vector3d(0.6, 0.8, 0.02)};
+    scene.camera = Eigen::Vector3d(0.1, -1.1, 0.9);
+    pipeline = std::make_unique<HandoverPipeline>(config, methodByName(method), chain, collision, robot, robot, scene, 7);
+  }
+  // The hand observed at 15 Hz and the grasps at 5 Hz, as perception would report them, at 1 kHz.
+  template <typename Until>
+  bool run(double seconds, Until until) {
+    for (int k = 0; k * robot.period() < seconds; ++k, ++tick) {
+      RobotState state;
+      robot.read(state);
+      if (tick % 67 == 0) pipeline->onHand({state.time, true, hand});
+      if (tick % 200 == 0) pipeline->onGrasps(state.time, grasps);
+      if (pipeline->update(state) != ReturnType::kOk) ++refused;
+      if (until()) return true;
+    }
+    return false;
+  }
+
+  KinematicChain chain;
+  CollisionModel collision;
+  MockRobot robot;
+  std::unique_ptr<HandoverPipeline> pipeline;
+  Eigen::Vector3d hand{0.62, 0.0, 0.28};
+  std::vector<GraspCandidate> grasps;
+  long tick = 0;
+  int refused = 0;
+};
+
+class EveryMethod : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryMethod, ApproachesThePresentedGraspsStandoffThroughTheRobotInterface) {
+  Rig rig(GetParam());
+  rig.grasps = {topGrasp({0.55, 0.0, 0.30}, 1)};
+  const bool reached = rig.run(8.0, [&] { return rig.pipeline->task().state() == TaskState::kGraspForward; });
+  EXPECT_TRUE(reached) << GetParam() << " in state " << taskStateName(rig.pipeline->task().state());
+  EXPECT_EQ(rig.refused, 0);
+  EXPECT_EQ(rig.pipeline->task().graspAttempts(), 1);
+  // The method's own motion did it.
+  const auto& compute = rig.pipeline->computeTimes();
+  const Method& m = methodByName(GetParam());
+  EXPECT_EQ(compute.count(m.mpc ? "motion_mpc" : "motion_reactive"), 1u);
+  EXPECT_EQ(compute.count(m.mpc ? "motion_reactive" : "motion_mpc"), 0u);
+  EXPECT_GT(compute.at("task").size(), 100u);
+  EXPECT_GT(compute.at("grasp_selection").size(), 1u);
+}
+
+TEST_P(EveryMethod, ReachabilityFiltersGraspsOnlyForTheRMethods) {
+  // The only grasp is 1.5 m away: the -R methods cannot select it and keep waiting; the others go.
+  Rig rig(GetParam());
+  rig.grasps = {topGrasp({1.5, 0.0, 0.30}, 3)};
+  rig.run(1.5, [] { return false; });
+  const bool filtered = methodByName(GetParam()).reachability;
+  EXPECT_EQ(rig.pipeline->task().state(), filtered ? TaskState::kWait : TaskState::kApproach) << GetParam();
+  EXPECT_EQ(rig.pipeline->task().presentedWithoutGrasp(rig.tick * 0.001) > 0, filtered) << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod, ::testing::Values("mpc", "mpc-r", "mpc-goalset", "yang2021", "yang2021-r"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           for (char& c : name) c = c == '-' ? '_' : c;
+                           return name;
+                         });
+
+TEST(HandoverPipeline, TheGoalSetMethodAsksForEveryDistinctGraspInBothFlips) {
+  Rig goal_set("mpc-goalset"), single("mpc");
+  for (Rig* rig : {&goal_set, &single}) {
+    rig->grasps = {topGrasp({0.55, 0.0, 0.30}, 1), topGrasp({0.55, 0.1, 0.30}, 2), topGrasp({0.55, 0.12, 0.30}, 3)};
+    rig->run(1.0, [&] { return rig->pipeline->task().state() == TaskState::kApproach; });
+    ASSERT_EQ(rig->pipeline->task().state(), TaskState::kApproach);
+    rig->run(0.01, [] { return false; });
+  }
+  // Grasps 2 and 3 are 2 cm apart (under goal_set_separation): one of them is kept.
+  EXPECT_EQ(goal_set.pipeline->lastRequest().tcp_goals.size(), 4u);
+  EXPECT_EQ(single.pipeline->lastRequest().tcp_goals.size(), 2u);
+}
+
+TEST(HandoverPipeline, TheTrackedHandBecomesTheObstacleSphere) {
+  PipelineConfig config;
+  config.hand_sphere_radius = 0.09;
+  Rig rig("yang2021", config);
+  EXPECT_FALSE(rig.pipeline->obstacles().hand);
+  EXPECT_TRUE(rig.pipeline->obstacles().table);
+  rig.pipeline->onHand({0.0, true, Eigen::Vector3d(0.6, 0.1, 0.3)});
+  ASSERT_TRUE(rig.pipeline->obstacles().hand);
+  EXPECT_EQ(rig.pipeline->obstacles().hand->centre, Eigen::Vector3d(0.6, 0.1, 0.3));
+  EXPECT_EQ(rig.pipeline->obstacles().hand->radius, 0.09);
+}
+
+TEST(HandoverPipeline, AnUnreachablePlacePoseIsRefusedAtConstruction) {
+  PipelineConfig config;
+  config.task.place_position = Eigen::Vector3d(1.6, 0, 0.3);
+  try {
+    Rig rig("mpc", config);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "place_position");
+  }
+}
+
+}  // namespace
+}  // namespace handover
