@@ -118,6 +118,12 @@ TEST(HandoverPipeline, TheTrackedHandBecomesTheObstacleSphere) {
   ASSERT_TRUE(rig.pipeline->obstacles().hand);
   EXPECT_EQ(rig.pipeline->obstacles().hand->centre, Eigen::Vector3d(0.6, 0.1, 0.3));
   EXPECT_EQ(rig.pipeline->obstacles().hand->radius, 0.09);
+  // Lost by the tracker, or an older estimate arriving late: the sphere stays where the hand was seen.
+  rig.pipeline->onHand({0.1, false, Eigen::Vector3d::Zero()});
+  rig.pipeline->onHand({-0.5, true, Eigen::Vector3d(0.3, 0.3, 0.3)});
+  EXPECT_EQ(rig.pipeline->obstacles().hand->centre, Eigen::Vector3d(0.6, 0.1, 0.3));
+  rig.pipeline->onHand({0.2, true, Eigen::Vector3d(0.61, 0.1, 0.3)});
+  EXPECT_EQ(rig.pipeline->obstacles().hand->centre, Eigen::Vector3d(0.61, 0.1, 0.3));
 }
 
 TEST(HandoverPipeline, AnUnreachablePlacePoseIsRefusedAtConstruction) {

@@ -40,7 +40,6 @@ const char* kUrdf = R"(<robot name="toy">
 
 std::string mjcfOf(const std::string& urdf) {
   tinyxml2::XMLDocument doc;
-  doc.Parse("<mujoco model='toy'><compiler angle='radian' autolimits='true'/></mujoco>");  // as the scene builder sets it
   appendUrdfRobot(parseUrdf(urdf, "toy.urdf"), doc);
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
@@ -104,6 +103,14 @@ TEST(UrdfToMjcf, WhatMjcfCannotTakeHereIsRefusedNamingFileAndElement) {
   std::string mesh = kUrdf;
   mesh.replace(mesh.find(R"(<sphere radius="0.01"/>)"), 23, R"(<mesh filename="finger.stl"/>)");
   EXPECT_NE(error(mesh).find("toy.urdf: link 'finger_a': mesh geometry is not supported"), std::string::npos) << error(mesh);
+  tinyxml2::XMLDocument degrees;
+  degrees.Parse("<mujoco><compiler angle='degree'/></mujoco>");
+  try {
+    appendUrdfRobot(parseUrdf(kUrdf, "toy.urdf"), degrees);
+    ADD_FAILURE() << "a document in degrees was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("toy.urdf: MJCF <compiler angle>: is 'degree'"), std::string::npos) << e.what();
+  }
   std::string floating = kUrdf;
   floating.replace(floating.find(R"(type="fixed")"), 12, R"(type="floating")");
   EXPECT_NE(error(floating).find("toy.urdf: joint 'mount': only revolute, continuous, prismatic and fixed"), std::string::npos)

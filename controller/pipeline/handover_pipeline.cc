@@ -58,7 +58,11 @@ HandoverPipeline::~HandoverPipeline() = default;
 
 void HandoverPipeline::onHand(const HandObservation& hand) {
   task_->onHand(hand);
-  obstacles_.hand = SphereObstacle{hand.p_base_hand, config_.hand_sphere_radius};
+  // A lost hand keeps its last known place as the obstacle; an older observation changes nothing.
+  if (hand.tracked && hand.time > hand_time_) {
+    obstacles_.hand = SphereObstacle{hand.p_base_hand, config_.hand_sphere_radius};
+    hand_time_ = hand.time;
+  }
 }
 
 void HandoverPipeline::onGrasps(double t, const std::vector<GraspCandidate>& grasps) {

@@ -71,6 +71,7 @@ class HandoverPipeline {
   std::unique_ptr<Mppi> mppi_;
   std::unique_ptr<MotionPolicy> policy_;
   MotionObstacles obstacles_;
+  double hand_time_ = -1;
   MotionRequest request_;
   bool started_ = false;
   std::map<std::string, std::vector<double>> compute_ms_;

@@ -129,6 +129,15 @@ void excludeNeighbours(const urdf::LinkConstSharedPtr& link, tinyxml2::XMLElemen
 void appendUrdfRobot(const UrdfModel& urdf, tinyxml2::XMLDocument& doc) {
   tinyxml2::XMLElement* root = doc.FirstChildElement("mujoco");
   if (!root) root = doc.InsertEndChild(doc.NewElement("mujoco"))->ToElement();
+  // URDF angles are radians and its joints have ranges: the document must read them so (MJCF's default
+  // unit is degrees, and ranges without autolimits are an error).
+  tinyxml2::XMLElement* compiler = root->FirstChildElement("compiler");
+  if (!compiler) compiler = root->InsertFirstChild(doc.NewElement("compiler"))->ToElement();
+  const char* angle = compiler->Attribute("angle");
+  if (!angle) compiler->SetAttribute("angle", "radian");
+  else if (std::string(angle) != "radian")
+    throw InputError(urdf.source, "MJCF <compiler angle>", std::string("is '") + angle + "'; URDF angles need 'radian'");
+  if (!compiler->Attribute("autolimits")) compiler->SetAttribute("autolimits", "true");
   tinyxml2::XMLElement* worldbody = mjcf::section(root, "worldbody");
   tinyxml2::XMLElement* equality = mjcf::section(root, "equality");
   appendLink(urdf, urdf.model->getRoot(), worldbody, equality);

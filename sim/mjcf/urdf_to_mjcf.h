@@ -17,8 +17,9 @@ constexpr int kVisualGroup = 1;
 constexpr int kCollisionGroup = 3;
 
 // Appends the robot's body tree (rooted at the URDF root link, placed at the world origin) to the
-// <worldbody> of `doc`'s <mujoco> root, and mimic joints to its <equality>. Throws InputError for what
-// MJCF cannot express here (meshes, floating joints).
+// <worldbody> of `doc`'s <mujoco> root, and mimic joints to its <equality>; sets <compiler angle="radian"
+// autolimits="true"> where the document does not say. Throws InputError for what MJCF cannot express
+// here (meshes, floating joints) and for a document whose angles are in degrees.
 void appendUrdfRobot(const UrdfModel& urdf, tinyxml2::XMLDocument& doc);
 
 }  // namespace handover
