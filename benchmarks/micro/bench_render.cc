@@ -1,4 +1,5 @@
-// RGBD frame time (colour + depth + segmentation) of the default scene at 640x360 and 1280x720.
+// RGBD frame time (colour + depth, with or without segmentation) of the default scene, from 160x90 to
+// 1280x720: a frame costs a fixed part (scene update, geometry) and a part per pixel.
 #include <benchmark/benchmark.h>
 
 #include "sim/mujoco/rgbd_camera.h"
@@ -25,7 +26,7 @@ void BM_RgbdFrame(benchmark::State& state) {
   }
 }
 // Arguments: width, height, with segmentation.
-BENCHMARK(BM_RgbdFrame)->Args({640, 360, 1})->Args({640, 360, 0})->Args({1280, 720, 1})->Args({1280, 720, 0})
+BENCHMARK(BM_RgbdFrame)->Args({320, 180, 0})->Args({160, 90, 0})->Args({640, 360, 1})->Args({640, 360, 0})->Args({1280, 720, 1})->Args({1280, 720, 0})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -1,7 +1,9 @@
 <!--
   The handover world without the robot: floor, table, lights. The robot base frame is the world frame;
-  the table top is the plane z = 0 and the floor is 0.76 m below it. The scene builder
-  (sim/scene_builder.cc) adds the Panda from scenes/panda/panda.urdf, the RGBD camera and any extras.
+  the table top is the plane z = 0 and the floor is 0.76 m below it. Rendering cost on llvmpipe decides
+  the looks: an untextured floor drawn as 1 m cells (the checker texture and 5 cm cells cost 7 of the
+  11 ms of a 640x360 frame) and capsules of 16 slices. The scene builder
+  (sim/mjcf/scene_builder.cc) adds the Panda from scenes/panda/panda.urdf, the RGBD camera and any extras.
 -->
 <mujoco model="handover_world">
   <compiler angle="radian" autolimits="true" inertiafromgeom="auto"/>
@@ -9,19 +11,18 @@
   <option timestep="0.001" integrator="implicit" cone="elliptic" gravity="0 0 -9.81" noslip_iterations="4"/>
   <visual>
     <global offwidth="1280" offheight="720"/>
-    <quality shadowsize="2048" offsamples="0"/>
+    <quality shadowsize="2048" offsamples="0" numslices="16" numstacks="8"/>
     <map znear="0.01" zfar="50"/>
     <headlight ambient="0.35 0.35 0.35" diffuse="0.5 0.5 0.5" specular="0.1 0.1 0.1"/>
   </visual>
   <asset>
-    <texture name="floor_tex" type="2d" builtin="checker" rgb1="0.55 0.55 0.58" rgb2="0.45 0.45 0.48" width="256" height="256"/>
-    <material name="floor_mat" texture="floor_tex" texrepeat="6 6"/>
+    <material name="floor_mat" rgba="0.5 0.5 0.53 1"/>
     <material name="table_mat" rgba="0.62 0.48 0.34 1"/>
   </asset>
   <worldbody>
     <light name="key" pos="0.4 -0.6 2.2" dir="0 0.2 -1" diffuse="0.6 0.6 0.6" castshadow="true"/>
     <light name="fill" pos="1.2 0.8 2.0" dir="-0.3 -0.2 -1" diffuse="0.3 0.3 0.3" castshadow="false"/>
-    <geom name="floor" type="plane" pos="0 0 -0.76" size="4 4 0.05" material="floor_mat"/>
+    <geom name="floor" type="plane" pos="0 0 -0.76" size="4 4 1" material="floor_mat"/>
     <body name="table">
       <geom name="table_top" type="box" pos="0.35 0 -0.025" size="0.5 0.6 0.025" material="table_mat"/>
       <geom name="table_leg1" type="box" pos="-0.1 -0.55 -0.39" size="0.025 0.025 0.34" material="table_mat"/>
