@@ -42,6 +42,18 @@ int Args::integer(const std::string& name, int fallback, int min, int max) const
   return static_cast<int>(v);
 }
 
+std::string perceptionOption(const std::string& value) {
+  if (value != "vision" && value != "oracle") throw UsageError("--perception '" + value + "': expected vision or oracle");
+  return value;
+}
+
+double Args::number(const std::string& name, double min, double max) const {
+  const std::vector<double> v = numbers(name, 1);
+  if (v[0] < min || v[0] > max)
+    throw UsageError("--" + name + " '" + text(name) + "': expected a number in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  return v[0];
+}
+
 std::vector<double> Args::numbers(const std::string& name, int count) const {
   const std::string s = text(name);
   std::vector<double> out;

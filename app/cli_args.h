@@ -13,6 +13,9 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The value of --perception: vision or oracle.
+std::string perceptionOption(const std::string& value);
+
 class Args {
  public:
   // Parses argv[first..argc) accepting only the options in `allowed` (names without the leading --).
@@ -22,6 +25,8 @@ class Args {
   std::string text(const std::string& name) const;  // required
   std::string text(const std::string& name, const std::string& fallback) const;
   int integer(const std::string& name, int fallback, int min, int max) const;
+  // A required finite number in [min, max].
+  double number(const std::string& name, double min, double max) const;
   // Comma-separated finite numbers, exactly `count` of them (count < 0: any number).
   std::vector<double> numbers(const std::string& name, int count) const;
 

@@ -26,6 +26,7 @@ int runBench(int argc, char** argv) {
   o.progress = args.integer("quiet", 0, 0, 1) == 0;
   EpisodeConfig config;
   if (args.has("config")) config = loadEpisodeConfig(args.text("config"));
+  if (args.has("perception")) config.perception = perceptionOption(args.text("perception"));
   const SuiteReport r = runSuite(o, config);
   std::cout << o.suite << ": " << r.episodes_run << " episodes run, " << r.episodes_reused << " reused; "
             << o.out << "/summary.md, summary.csv, configurations.csv";

@@ -1,11 +1,9 @@
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "app/cli_args.h"
 #include "app/commands.h"
-#include "perception/io/image_io.h"
+#include "app/frame_files.h"
 #include "controller/kinematics/kinematic_chain.h"
 #include "sim/mujoco/handover_world.h"
 #include "sim/mujoco/rgbd_camera.h"
@@ -13,26 +11,6 @@
 #include "sim/mujoco/sim_robot.h"
 
 namespace handover::cli {
-namespace {
-
-nlohmann::json cameraJson(const RgbdFrame& f, const mjModel* m) {
-  const CameraIntrinsics& K = f.intrinsics;
-  nlohmann::json T = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) T.push_back({f.T_base_camera(r, 0), f.T_base_camera(r, 1), f.T_base_camera(r, 2), f.T_base_camera(r, 3)});
-  nlohmann::json geoms = nlohmann::json::object();
-  for (int i = 0; i < m->ngeom; ++i) {
-    const char* name = mj_id2name(m, mjOBJ_GEOM, i);
-    geoms[std::to_string(i)] = name ? name : "";
-  }
-  return {{"intrinsics", {{"width", K.width}, {"height", K.height}, {"fx", K.fx}, {"fy", K.fy}, {"cx", K.cx}, {"cy", K.cy}}},
-          {"T_base_camera", T},
-          {"depth_png", "uint16 millimetres along the optical axis, 0 = no return"},
-          {"segmentation_ids_png", "uint16 MuJoCo geom id + 1, 0 = background"},
-          {"geom_names", geoms}};
-}
-
-}  // namespace
-
 int runRender(int argc, char** argv) {
   const Args args(argc, argv, 2, {"out", "width", "height", "shadows", "scenario", "view"});
   const std::filesystem::path out = args.text("out");
@@ -62,14 +40,8 @@ int runRender(int argc, char** argv) {
   RgbdFrame frame;
   if (!camera.capture(frame)) throw std::runtime_error("rendering failed");
 
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) throw UsageError("--out '" + out.string() + "': cannot create directory: " + ec.message());
-  writeColorPng(frame, (out / "color.png").string());
-  writeDepthPng(frame, (out / "depth.png").string());
-  writeSegmentationPng(frame, (out / "segmentation.png").string());
-  writeSegmentationIdsPng(frame, (out / "segmentation_ids.png").string());
-  std::ofstream((out / "camera.json").string()) << cameraJson(frame, world.model()).dump(2) << "\n";
+  makeOutputDir(out);
+  writeFrameFiles(frame, world, out);
   std::cout << "rendered " << frame.intrinsics.width << "x" << frame.intrinsics.height << " to " << out.string()
             << " (color.png, depth.png, segmentation.png, segmentation_ids.png, camera.json)\n";
   return 0;

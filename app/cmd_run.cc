@@ -11,13 +11,14 @@
 namespace handover::cli {
 
 int runRun(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"scenario", "method", "seed", "out", "record", "config"});
+  const Args args(argc, argv, 2, {"scenario", "method", "seed", "out", "record", "config", "perception"});
   const Scenario scenario = loadScenario(args.text("scenario"), scenesDir());
   const std::string method = args.text("method");
   methodByName(method);  // fail before any work
   const int seed = args.integer("seed", 1, 0, 1 << 30);
   EpisodeConfig config;
   if (args.has("config")) config = loadEpisodeConfig(args.text("config"));
+  if (args.has("perception")) config.perception = perceptionOption(args.text("perception"));
   EpisodeOptions options;
   if (args.has("record")) {
     options.record_path = args.text("record");

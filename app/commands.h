@@ -9,6 +9,7 @@ int runRender(int argc, char** argv);  // handover render --out DIR [--scenario 
 int runReach(int argc, char** argv);   // handover reach --target x,y,z,qw,qx,qy,qz [--record FILE.mp4]
 int runRun(int argc, char** argv);     // handover run --scenario FILE --method NAME [--seed N] [--out DIR]
 int runBench(int argc, char** argv);   // handover bench --suite NAME --out DIR [--methods a,b] [--jobs N]
-int runConfig(int argc, char** argv);  // handover config [--config FILE]
+int runConfig(int argc, char** argv);
+int runPerceive(int argc, char** argv);  // handover perceive --scenario FILE --out DIR [--at S] [--width W --height H]  // handover config [--config FILE]
 
 }  // namespace handover::cli

@@ -20,12 +20,16 @@ constexpr const char* kUsage =
     "                                        MPC drives the simulated Panda from home to the TCP pose (JSON result;\n"
     "                                        exit 1 if not reached before the timeout)\n"
     "  run    --scenario FILE --method NAME [--seed N] [--out DIR] [--record FILE.mp4] [--config episode.yaml]\n"
+    "         [--perception vision|oracle]\n"
     "                                        one handover episode; methods: mpc, mpc-r, mpc-goalset, yang2021,\n"
     "                                        yang2021-r; writes DIR/episode.json (exit 1 if the handover failed)\n"
     "  bench  --suite location|rotation|household|smoke --out DIR [--methods a,b,...] [--trials N]\n"
-    "         [--successes K] [--jobs N] [--config episode.yaml] [--quiet 1]\n"
+    "         [--successes K] [--jobs N] [--config episode.yaml] [--perception vision|oracle] [--quiet 1]\n"
     "                                        the paper's protocol: trials per configuration until K successes (cap\n"
     "                                        N), episodes in parallel, resumable; summary.md/.csv per method\n"
+    "  perceive --scenario FILE --out DIR [--at S] [--width W] [--height H] [--config episode.yaml]\n"
+    "                                        the vision stack once on the frame at the handover pose (or --at):\n"
+    "                                        masks, object cloud, grasps, per-stage ms, IoU against the renderer\n"
     "  config [--config episode.yaml]        every key of the run configuration (defaults, or with the file's\n"
     "                                        values) as YAML\n";
 
@@ -45,6 +49,7 @@ int main(int argc, char** argv) {
     if (command == "run") return cli::runRun(argc, argv);
     if (command == "bench") return cli::runBench(argc, argv);
     if (command == "config") return cli::runConfig(argc, argv);
+    if (command == "perceive") return cli::runPerceive(argc, argv);
     std::cerr << "handover: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const cli::UsageError& e) {

@@ -11,6 +11,7 @@ struct GraspCandidate {
   Pose T_base_grasp = Pose::Identity();
   double score = 0;   // grasp quality in [0, 1]
   int id = -1;        // stable across updates for the same grasp on the object (temporal consistency)
+  double width = 0;   // m of object between the pads, where the source knows it
 };
 
 // The pose `distance` back from the grasp along its approach axis (the paper's standoff: 0.15 m).

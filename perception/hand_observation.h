@@ -1,5 +1,7 @@
 #pragma once
 // The human hand as body tracking reports it (15 Hz in the paper), in the robot base frame.
+#include <optional>
+
 #include "controller/common/types.h"
 
 namespace handover {
@@ -8,6 +10,8 @@ struct HandObservation {
   double time = -1;  // s, when the image was taken; < 0: nothing observed yet
   bool tracked = false;
   Eigen::Vector3d p_base_hand = Eigen::Vector3d::Zero();  // palm centre
+  std::optional<Eigen::Vector3d> p_base_wrist = std::nullopt;  // where the tracker reports them
+  std::optional<Eigen::Vector3d> p_base_elbow = std::nullopt;
 };
 
 class HandTracker {

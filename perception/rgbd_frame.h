@@ -15,6 +15,18 @@ struct CameraIntrinsics {
   double fx = 0, fy = 0, cx = 0, cy = 0;
 };
 
+// A rectangle of pixels: columns [u0, u1), rows [v0, v1).
+struct PixelRect {
+  int u0 = 0, v0 = 0, u1 = 0, v1 = 0;
+  int width() const { return u1 - u0; }
+  int height() const { return v1 - v0; }
+  bool empty() const { return u1 <= u0 || v1 <= v0; }
+};
+
+// The pixels a sphere (base frame) covers in the image, clipped to it; the whole image when the sphere
+// reaches the camera, empty when it lies behind.
+PixelRect sphereImageRect(const CameraIntrinsics& K, const Pose& T_base_camera, const Eigen::Vector3d& centre, double radius);
+
 struct RgbdFrame {
   static constexpr int32_t kBackground = -1;
 
@@ -25,6 +37,8 @@ struct RgbdFrame {
   std::vector<float> depth;            // metres along the optical axis; 0 where nothing was hit
   std::vector<int32_t> segmentation;   // per-pixel object id, kBackground where nothing; empty if not rendered
   double time = 0.0;                   // s, capture time
+  // The pixels rendered or read; outside it the frame holds no return (depth 0, black). Empty: all.
+  PixelRect valid;
 
   int index(int u, int v) const { return v * intrinsics.width + u; }
 };

@@ -1,6 +1,7 @@
 // Off-screen RGBD camera: metric depth, deprojection to the base frame, segmentation ids.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "controller/common/input_error.h"
@@ -125,6 +126,40 @@ TEST_F(RgbdCameraTest, SegmentationIdsMatchTheGeomsSeen) {
   }
   EXPECT_GE(robot_geoms, 5);
   EXPECT_TRUE(ids.count(world_->id(mjOBJ_GEOM, "floor")));
+}
+
+TEST_F(RgbdCameraTest, ARegionRendersTheSamePixelsAsTheFullImageAndNothingElse) {
+  // The region around the probe box, off-centre (the frustum is off-axis).
+  const Eigen::Vector2i c = project(kBoxCentre);
+  const PixelRect region{c.x() - 150, c.y() - 90, c.x() + 110, c.y() + 70};
+  RgbdFrame part;
+  ASSERT_TRUE(camera_->capture(part, region));
+  EXPECT_EQ(part.valid.u0, region.u0);
+  EXPECT_EQ(part.valid.v1, region.v1);
+  const int w = frame_.intrinsics.width;
+  long inside = 0, same_depth = 0, same_id = 0, outside_empty = 0, outside = 0;
+  double worst = 0;
+  for (int v = 0; v < frame_.intrinsics.height; ++v)
+    for (int u = 0; u < w; ++u) {
+      const int i = v * w + u;
+      if (u >= region.u0 && u < region.u1 && v >= region.v0 && v < region.v1) {
+        ++inside;
+        const double d = std::abs(part.depth[i] - frame_.depth[i]);
+        worst = std::max(worst, d);
+        same_depth += d < 1e-4;
+        same_id += part.segmentation[i] == frame_.segmentation[i];
+      } else {
+        ++outside;
+        outside_empty += part.depth[i] == 0 && part.segmentation[i] == RgbdFrame::kBackground && part.rgb[3 * i] == 0;
+      }
+    }
+  std::printf("region %ldpx: depth within 0.1 mm %.4f, same id %.4f, largest depth difference %.4f m\n", inside,
+              double(same_depth) / inside, double(same_id) / inside, worst);
+  EXPECT_GT(double(same_depth) / inside, 0.998);  // pixels on edges may round to the other side
+  EXPECT_GT(double(same_id) / inside, 0.998);
+  EXPECT_EQ(outside_empty, outside);
+  EXPECT_TRUE(camera_->capture(part, PixelRect{}));  // an empty region: a frame without returns
+  EXPECT_EQ(*std::max_element(part.depth.begin(), part.depth.end()), 0.0f);
 }
 
 TEST_F(RgbdCameraTest, ResolutionMustFitTheOffscreenBuffer) {

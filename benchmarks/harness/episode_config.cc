@@ -11,12 +11,20 @@ void fields(ConfigFields& f, EpisodeConfig& c) {
   f.section("episode", [&c](ConfigFields& e) {
     e.field("time_limit_s", c.time_limit_s, 1, 600);
     e.field("no_grasp_s", c.no_grasp_s, 0.1, 600);
+    e.field("perception", c.perception, {"vision", "oracle"});
     section(e, "body_tracking", c.body_tracking);
+    section(e, "segmentation", c.segmentation);
     section(e, "grasp_generation", c.grasp_generation);
+    e.section("camera", [&c](ConfigFields& cam) {
+      cam.field("width", c.camera_width, 16, 1280);
+      cam.field("height", c.camera_height, 16, 720);
+    });
     e.field("tracker_noise", c.tracker_noise, 0, 0.1);
     e.field("place_hold_distance", c.place_hold_distance, 0.01, 1);
   });
   section(f, "oracle", c.oracle);
+  section(f, "skeleton", c.skeleton);
+  section(f, "vision", c.vision);
   fields(f, c.pipeline);
 }
 

@@ -6,7 +6,9 @@
 
 #include "controller/common/config_fields.h"
 #include "controller/pipeline/pipeline_config.h"
+#include "perception/vision/vision_stack.h"
 #include "sim/oracle/oracle_perception.h"
+#include "sim/sensors/skeleton_tracker.h"
 
 namespace handover {
 
@@ -19,11 +21,17 @@ void fields(ConfigFields& f, ModuleRate& c);
 struct EpisodeConfig {
   double time_limit_s = 25.0;      // timeout (HandoverSim uses 13 s; the paper's baseline needs ~13 s)
   double no_grasp_s = 4.0;         // presented hand with no usable grasp this long: no_grasp
+  // vision: the vision stack on rendered frames; oracle: simulator truth with noise.
+  std::string perception = "oracle";
   ModuleRate body_tracking{15, 0.05};
-  ModuleRate grasp_generation{5, 0.15};  // segmentation (9 Hz) and grasp generation, as one delay
-  double tracker_noise = 0.003;          // m
+  ModuleRate segmentation{9, 0.05};      // vision: a frame is rendered and segmented at this rate
+  ModuleRate grasp_generation{5, 0.15};  // oracle: segmentation and grasp generation as one delay
+  int camera_width = 640, camera_height = 360;  // vision: the rendered frames
+  double tracker_noise = 0.003;          // m, the oracle's palm
   double place_hold_distance = 0.1;      // m: at opening, the object must be this close to the TCP
   OracleGraspConfig oracle;
+  SkeletonTrackerConfig skeleton;        // vision: the simulated body tracker
+  VisionConfig vision;
   PipelineConfig pipeline;               // the robot side
 };
 void fields(ConfigFields& f, EpisodeConfig& c);

@@ -23,6 +23,7 @@ nlohmann::json toJson(const EpisodeResult& r, bool timing) {
   nlohmann::json j = {
       {"scenario", r.scenario},
       {"method", r.method},
+      {"perception", r.perception},
       {"seed", r.seed},
       {"success", r.success},
       {"failure", r.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.failure)},
@@ -38,6 +39,9 @@ nlohmann::json toJson(const EpisodeResult& r, bool timing) {
       {"rejected_commands", r.rejected_commands},
       {"events", events},
       {"robot_human_contacts", contacts},
+      {"tracking", {{"frames", r.tracking.frames}, {"occluded_frames", r.tracking.occluded_frames},
+                    {"dropouts_occluded", r.tracking.dropouts_occluded}, {"clear_frames", r.tracking.clear_frames},
+                    {"dropouts_clear", r.tracking.dropouts_clear}, {"error_m", statsJson(r.tracking.error_m)}}},
       {"task_log", r.task_log},
   };
   if (timing) {

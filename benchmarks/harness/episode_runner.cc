@@ -1,5 +1,6 @@
 #include "benchmarks/harness/episode_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -7,7 +8,7 @@
 #include <map>
 #include <memory>
 
-#include "benchmarks/harness/delayed_queue.h"
+#include "benchmarks/harness/episode_perception.h"
 #include "benchmarks/harness/motion_metrics.h"
 #include "controller/collision/collision_model.h"
 #include "controller/common/scoped_timer.h"
@@ -18,7 +19,6 @@
 #include "sim/mujoco/rgbd_camera.h"
 #include "sim/mujoco/scene_obstacles.h"
 #include "sim/mujoco/sim_robot.h"
-#include "sim/oracle/oracle_perception.h"
 #include "sim/scenario/shape_distance.h"
 
 namespace handover {
@@ -34,6 +34,22 @@ uint64_t streamSeed(uint64_t seed, uint64_t scenario_seed, uint64_t stream) {
 }
 
 long ticksOf(double seconds, double period) { return std::lround(seconds / period); }
+
+// Body tracking against the truth, and its dropouts while the robot is or is not between the camera and
+// the palm (tracking ticks, all sorted).
+TrackingStats trackingStats(const std::vector<TrackingSample>& samples, const std::vector<long>& occluded_ticks) {
+  TrackingStats t;
+  std::vector<double> errors;
+  for (const TrackingSample& s : samples) {
+    const bool occluded = std::binary_search(occluded_ticks.begin(), occluded_ticks.end(), s.tick);
+    ++(occluded ? t.occluded_frames : t.clear_frames);
+    if (!s.tracked) ++(occluded ? t.dropouts_occluded : t.dropouts_clear);
+    else errors.push_back(s.error_m);
+  }
+  t.frames = static_cast<int>(samples.size());
+  t.error_m = summarize(errors);
+  return t;
+}
 
 std::string viewerCameraMjcf() {
   const Eigen::Vector3d eye(0.95, -0.80, 0.70), target(0.50, 0.0, 0.30);
@@ -60,8 +76,8 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   robot.activate();
   const double dt = robot.period();
 
-  OracleGraspSource grasp_source(*handover, config.oracle, streamSeed(seed, scenario.seed, 1));
-  OracleHandTracker tracker(*handover, config.tracker_noise, streamSeed(seed, scenario.seed, 2));
+  const std::unique_ptr<EpisodePerception> perception = makeEpisodePerception(
+      config, *handover, robot, scene.camera.name, streamSeed(seed, scenario.seed, 2), streamSeed(seed, scenario.seed, 1));
 
   PipelineScene known;
   known.table = boxObstacleFromGeom(world, "table_top");
@@ -81,19 +97,12 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
 
   // Compute time per module call; the sinks are looked up once, not every tick.
   std::map<std::string, std::vector<double>> ms;
-  std::vector<double>& ms_tracking = ms["body_tracking"];
-  std::vector<double>& ms_grasps = ms["grasp_generation"];
   std::vector<double>& ms_physics = ms["physics"];
   const char* trace = std::getenv("HANDOVER_TRACE");
   const long trace_every = trace && trace[0] == '2' ? 20 : 250;
   const long tracking_every = std::max(1L, ticksOf(1 / config.body_tracking.rate_hz, dt));
-  const long grasps_every = std::max(1L, ticksOf(1 / config.grasp_generation.rate_hz, dt));
-  const long tracking_latency = ticksOf(config.body_tracking.latency_s, dt);
-  const long grasps_latency = ticksOf(config.grasp_generation.latency_s, dt);
   const long frame_every = ticksOf(1 / 30.0, dt);
   const long limit = ticksOf(config.time_limit_s, dt);
-  DelayedQueue<HandObservation> hand_queue;
-  DelayedQueue<std::vector<GraspCandidate>> grasp_queue;
 
   const std::vector<HandPrimitive> hand_shape = scenario.hand.posed(scenario.holdingWay().grip);
   std::vector<Pose> frames;
@@ -109,6 +118,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   MotionMetrics motion;
   double min_hand_distance = std::numeric_limits<double>::infinity();
   int occlusion_checks = 0, occluded = 0;
+  std::vector<long> occluded_ticks;  // tracking ticks with the camera-palm line through the robot
 
   EpisodeResult result;
   result.scenario = scenario.name;
@@ -122,18 +132,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   for (; k <= limit; ++k) {
     robot.read(state);
     const double t = state.time;
-    if (k % tracking_every == 0) {
-      ScopedTimer timer(ms_tracking);
-      hand_queue.push(k + tracking_latency, tracker.observe(t));
-    }
-    if (k % grasps_every == 0) {
-      ScopedTimer timer(ms_grasps);
-      grasp_queue.push(k + grasps_latency, grasp_source.generate(t));
-    }
-    HandObservation hand;
-    while (hand_queue.pop(k, hand)) pipeline.onHand(hand);
-    std::vector<GraspCandidate> grasps;
-    while (grasp_queue.pop(k, grasps)) pipeline.onGrasps(t, grasps);
+    perception->tick(k, state, pipeline);
     if (pipeline.update(state) != ReturnType::kOk) ++result.rejected_commands;
     {
       ScopedTimer timer(ms_physics);
@@ -159,7 +158,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
     // Metrics, from the robot's first move on.
     const bool working = task.times().approach_started >= 0;
     if (working) motion.add(robot.tcpPoseTruth().translation());
-    const bool distance_tick = working && k % 10 == 0, occlusion_tick = working && k % tracking_every == 0;
+    const bool distance_tick = working && k % 10 == 0, occlusion_tick = k % tracking_every == 0;
     if (distance_tick || occlusion_tick) updateRobotSpheres(state.q);
     const Pose T_palm = handover->human().palmPose();
     if (distance_tick)
@@ -169,8 +168,11 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
       bool blocked = false;
       for (const Eigen::Vector4d& s : robot_spheres)
         blocked = blocked || geometry::segmentSphereDistance(scene.camera.position, T_palm.translation(), s.head<3>(), s[3]) < 0;
-      ++occlusion_checks;
-      occluded += blocked;
+      if (blocked) occluded_ticks.push_back(k);
+      if (working) {
+        ++occlusion_checks;
+        occluded += blocked;
+      }
     }
     if (video && k % frame_every == 0 && camera->capture(frame)) video->write(frame);
 
@@ -218,6 +220,9 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   result.events = handover->monitor().events();
   result.contacts = handover->monitor().contacts();
   for (const auto& [module, samples] : pipeline.computeTimes()) ms[module] = samples;
+  for (const auto& [module, samples] : perception->computeTimes()) ms[module] = samples;
+  result.perception = config.perception;
+  result.tracking = trackingStats(perception->tracking(), occluded_ticks);
   for (auto& [module, samples] : ms) result.compute.push_back({module, summarize(samples)});
   result.sim_time_s = world.time();
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();

@@ -25,8 +25,17 @@ struct ModuleTiming {
   Stats ms;  // wall-clock milliseconds per call
 };
 
+// Body tracking over the episode: how often the hand was lost, with the robot between the camera and
+// the palm (occluded) and without, and the palm's error when tracked.
+struct TrackingStats {
+  int frames = 0, occluded_frames = 0, clear_frames = 0;
+  int dropouts_occluded = 0, dropouts_clear = 0;
+  Stats error_m;
+};
+
 struct EpisodeResult {
   std::string scenario, method;
+  std::string perception;  // vision | oracle
   uint64_t seed = 0;
   bool success = false;
   std::string failure;  // empty on success
@@ -37,6 +46,7 @@ struct EpisodeResult {
   double occluded_fraction = 0;        // body-tracking frames with the camera-palm line blocked by the robot
   std::vector<HandoverEvent> events;
   std::vector<ContactEpisode> contacts;  // robot-human contact: links, human geoms, peak force
+  TrackingStats tracking;
   std::vector<ModuleTiming> compute;
   double sim_time_s = 0, wall_time_s = 0;
   int rejected_commands = 0;

@@ -1,8 +1,20 @@
 #include "controller/common/config_fields.h"
 
+#include <algorithm>
 #include <charconv>
 
 namespace handover {
+
+void YamlConfigLoader::field(const std::string& key, std::string& value, const std::vector<std::string>& choices) {
+  std::string v = value;
+  r_.read(key, v);
+  if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
+    std::string known;
+    for (const std::string& ch : choices) known += (known.empty() ? "" : ", ") + ch;
+    r_.fail(key, "'" + v + "' is not one of: " + known);
+  }
+  value = v;
+}
 
 void YamlConfigLoader::section(const std::string& key, const std::function<void(ConfigFields&)>& fields) {
   if (!r_.has(key)) return;

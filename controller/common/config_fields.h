@@ -25,6 +25,8 @@ class ConfigFields {
   virtual void field(const std::string& key, bool& value) = 0;
   virtual void field(const std::string& key, std::vector<double>& value, size_t min_size, double min, double max) = 0;
   virtual void field(const std::string& key, Eigen::Vector3d& value, double min, double max) = 0;
+  // One of the names in `choices`.
+  virtual void field(const std::string& key, std::string& value, const std::vector<std::string>& choices) = 0;
   // A nested block of keys.
   virtual void section(const std::string& key, const std::function<void(ConfigFields&)>& fields) = 0;
   // A condition across members, checked after them: the loader fails naming `key` if it does not hold.
@@ -51,6 +53,7 @@ class YamlConfigLoader final : public ConfigFields {
   void field(const std::string& key, Eigen::Vector3d& value, double min, double max) override {
     r_.read(key, value, min, max);
   }
+  void field(const std::string& key, std::string& value, const std::vector<std::string>& choices) override;
   void section(const std::string& key, const std::function<void(ConfigFields&)>& fields) override;
   void require(bool holds, const std::string& key, const std::string& reason) override {
     if (!holds) r_.fail(key, reason);
@@ -70,6 +73,7 @@ class YamlConfigWriter final : public ConfigFields {
   void field(const std::string& key, bool& value) override { node_[key] = value; }
   void field(const std::string& key, std::vector<double>& value, size_t, double, double) override;
   void field(const std::string& key, Eigen::Vector3d& value, double, double) override;
+  void field(const std::string& key, std::string& value, const std::vector<std::string>&) override { node_[key] = value; }
   void section(const std::string& key, const std::function<void(ConfigFields&)>& fields) override;
   void require(bool, const std::string&, const std::string&) override {}
   // The shortest decimal text that reads back to the same double.

@@ -34,7 +34,7 @@ std::vector<GraspSelector::Scored> GraspSelector::evaluate(const std::vector<Gra
         if (R < c.min_reachability) continue;
         cost -= c.w_reach * R / c.reach_scale;
       }
-      if (!best || cost < best->cost) best = Scored{{T, g.score, g.id}, cost};
+      if (!best || cost < best->cost) best = Scored{{T, g.score, g.id, g.width}, cost};
     }
     if (best) out.push_back(*best);
   }

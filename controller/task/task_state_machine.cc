@@ -182,7 +182,7 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
       std::vector<GraspCandidate> goals;
       for (const GraspCandidate& g : config_.goal_set ? ranked_ : std::vector<GraspCandidate>{*target_}) {
         goals.push_back(g);
-        goals.push_back({flippedGrasp(g.T_base_grasp), g.score, g.id});
+        goals.push_back({flippedGrasp(g.T_base_grasp), g.score, g.id, g.width});
       }
       const GraspCandidate* reached_grasp = nullptr;
       for (const GraspCandidate& g : goals) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
@@ -45,6 +46,21 @@ void writeSegmentationPng(const RgbdFrame& f, const std::string& path) {
     bgr.data[3 * i + 2] = 64 + ((hash >> 16) & 0xbf);
   }
   write(path, bgr);
+}
+
+void writeMaskPng(const std::vector<uint8_t>& mask, int width, int height, const std::string& path) {
+  if (mask.size() != static_cast<size_t>(width) * height) throw std::invalid_argument("writeMaskPng: mask size does not match the image");
+  cv::Mat m(height, width, CV_8UC1);
+  for (size_t i = 0; i < mask.size(); ++i) m.data[i] = mask[i] ? 255 : 0;
+  write(path, m);
+}
+
+void writePly(const std::vector<Eigen::Vector3d>& points, const std::string& path) {
+  std::ofstream out(path);
+  out << "ply\nformat ascii 1.0\nelement vertex " << points.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+  for (const Eigen::Vector3d& p : points) out << p.x() << " " << p.y() << " " << p.z() << "\n";
+  if (!out) throw std::runtime_error("could not write '" + path + "'");
 }
 
 void writeSegmentationIdsPng(const RgbdFrame& f, const std::string& path) {

@@ -7,8 +7,11 @@
 episode:
   time_limit_s: 25                 # timeout
   no_grasp_s: 4                    # a presented hand with no usable grasp this long: no_grasp
+  perception: oracle               # vision: the vision stack on rendered frames; oracle: simulator truth
   body_tracking: {rate_hz: 15, latency_s: 0.05}
-  grasp_generation: {rate_hz: 5, latency_s: 0.15}   # segmentation and grasp generation as one delay
+  segmentation: {rate_hz: 9, latency_s: 0.05}       # vision: a frame rendered and segmented
+  grasp_generation: {rate_hz: 5, latency_s: 0.15}   # oracle: segmentation and grasp generation as one delay
+  camera: {width: 640, height: 360}  # vision: the rendered frames
   tracker_noise: 0.003             # m, per axis, of the oracle's palm position
   place_hold_distance: 0.1         # m (plus the object's bounding radius): still held when the gripper opens
 
@@ -26,6 +29,58 @@ oracle:
     positions: 5                   # along each part
     around: 12                     # approach directions around round parts
     max_grasps: 200
+
+# Vision: the simulated body tracker (Azure Kinect body tracking as a sensor model).
+skeleton:
+  bias: 0.008                      # m per axis, fixed per episode and joint
+  jitter: 0.002                    # m per axis and frame, visible joints
+  predicted_jitter: 0.006          # m per axis and frame, occluded joints predicted from the others
+  occlusion_tolerance: 0.05        # m: a depth return this much in front of a joint hides it
+  window: 2                        # pixels around the joint's projection
+
+# Vision: segmentation, the object's cloud and grasps on it.
+vision:
+  segmentation:
+    region: {palm_radius: 0.3, forearm_radius: 0.1}   # m: where the hand and the object can be
+    table_height: 0                # m, the table top in the base frame
+    table_clearance: 0.006         # m above it that still counts as table
+    robot_margin: 0.012            # m: points this close to the robot's surface are the robot's
+    skin_hue_min_deg: 15           # skin: red-dominant, hue, saturation and value bounds
+    skin_hue_max_deg: 60
+    skin_saturation_min: 0.12
+    skin_saturation_max: 0.45
+    skin_value_min: 0.36
+    depth_jump: 0.015              # m between neighbouring pixels of one surface
+    object_contact: 0.04           # m: an object component must come this close to the hand
+    min_pixels: 25                 # smaller components are noise
+    hand_grow: 3                   # pixels the hand's depth surface is grown by (hidden hand behind it)
+  voxel: 0.008                     # m: the object's cloud, one point per cell
+  outlier_radius: 0.02             # m: points with fewer than outlier_neighbours others this close go
+  outlier_neighbours: 3
+  normal_radius: 0.02              # m, neighbourhood of the surface normals
+  hidden_hand_depth: 0.1           # m behind the hand's visible surface that may still be hand
+  min_cloud_points: 20             # fewer: no grasps from this frame
+  grasps:
+    depth: 0.02                    # m the pads' middle goes past the first surface
+    stroke_margin: 0.01            # m: a piece must be this much narrower than the open gripper
+    gap: 0.012                     # m along the closing direction that separates pieces
+    slab_step: 0.012               # m between slabs across the object
+    axis_separation_deg: 15        # closing directions: the object's axes, each once within this
+    clearance: 0.003               # m between the open gripper and the object's points
+    hand_clearance: 0.015          # m from the hand's points
+    table_height: 0
+    table_clearance: 0.01          # m: no part of the gripper lower than this above the table
+    min_outward_approach: -0.2     # as the oracle: not approached from behind the object
+    face_alignment: 0.85           # |normal . closing| at a contact: a face under the pad from this on
+    edge_alignment: 0.4            # up to this, edges of faces turned away; between: slanted, refused
+    min_points: 6                  # points between the pads
+    max_grasps: 60
+  tracking:
+    icp_max_distance: 0.02         # m between corresponding points of consecutive clouds
+    icp_iterations: 15
+    same_grasp: 0.03               # pose distance (m, 0.043 m per rad) under which two grasps are one
+    forget_after: 3                # updates without fitting
+    max_grasps: 60
 
 # The sampling-based MPC (MPPI as STORM runs it).
 mppi:

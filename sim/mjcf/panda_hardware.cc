@@ -38,7 +38,13 @@ void addPandaHardware(tinyxml2::XMLDocument& doc, const JointLimits& limits,
     a->SetAttribute("biasprm", ("0 " + mjcf::num(-g.kp[i]) + " " + mjcf::num(-g.kv[i])).c_str());
     a->SetAttribute("forcerange", (mjcf::num(-limits.tau_max[i]) + " " + mjcf::num(limits.tau_max[i])).c_str());
   }
+  addPandaGripperHardware(doc, g);
+}
 
+void addPandaGripperHardware(tinyxml2::XMLDocument& doc, const PandaServoGains& g) {
+  using namespace panda;
+  tinyxml2::XMLElement* root = doc.FirstChildElement("mujoco");
+  tinyxml2::XMLElement* actuators = mjcf::section(root, "actuator");
   // Gripper: one drive on the sum of the finger positions (the width); the URDF's mimic keeps them equal.
   tinyxml2::XMLElement* tendon = mjcf::section(root, "tendon")->InsertNewChildElement("fixed");
   tendon->SetAttribute("name", kWidthTendon);

@@ -26,5 +26,7 @@ struct PandaServoGains {
 // is ctrl - kp q - kv dq, clamped to the effort limit, so SimRobot sets ctrl = kp q_d + kv dq_d + gravity.
 void addPandaHardware(tinyxml2::XMLDocument& doc, const JointLimits& limits,
                       const std::array<std::string, kDof>& joint_names, const PandaServoGains& gains);
+// The hand's part of it alone (gripper drive, pad friction, F/T and TCP sites), for a hand without the arm.
+void addPandaGripperHardware(tinyxml2::XMLDocument& doc, const PandaServoGains& gains);
 
 }  // namespace handover

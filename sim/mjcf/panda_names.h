@@ -16,6 +16,8 @@ constexpr const char* kForceSensor = "ft_force";
 constexpr const char* kTorqueSensor = "ft_torque";
 constexpr const char* kWidthTendon = "finger_width";
 constexpr const char* kGripperActuator = "gripper";
+constexpr const char* kGripperTarget = "gripper_target";  // floating gripper: the mocap body it follows
+constexpr const char* kGripperWeld = "gripper_hold";
 inline std::array<const char*, 7> servoActuators() {
   return {"servo1", "servo2", "servo3", "servo4", "servo5", "servo6", "servo7"};
 }

@@ -9,6 +9,7 @@
 #include "controller/common/input_error.h"
 #include "controller/kinematics/kinematic_chain.h"
 #include "sim/mjcf/mjcf_xml.h"
+#include "sim/mjcf/panda_names.h"
 #include "sim/mjcf/urdf_to_mjcf.h"
 
 namespace handover {
@@ -58,8 +59,25 @@ std::string buildSceneMjcf(const SceneConfig& config) {
 
   const UrdfModel urdf = loadUrdfFile(pandaUrdfPath(dir));
   const KinematicChain chain = KinematicChain::fromUrdf(urdf);
-  appendUrdfRobot(urdf, doc);
-  addPandaHardware(doc, chain.limits(), chain.jointNames(), config.servo);
+  if (config.floating_gripper) {
+    // A free hand held by a stiff weld to a mocap target: moved by the target, with the physics of a
+    // body that has mass and velocity (a mocap body itself would teleport).
+    appendUrdfRobot(urdf, doc, panda::kHandBody);
+    tinyxml2::XMLElement* hand = mjcf::findNamed(root, "body", panda::kHandBody);
+    hand->InsertFirstChild(doc.NewElement("freejoint"))->ToElement()->SetAttribute("name", "gripper_free");
+    tinyxml2::XMLElement* target = mjcf::section(root, "worldbody")->InsertNewChildElement("body");
+    target->SetAttribute("name", panda::kGripperTarget);
+    target->SetAttribute("mocap", "true");
+    tinyxml2::XMLElement* weld = mjcf::section(root, "equality")->InsertNewChildElement("weld");
+    weld->SetAttribute("name", panda::kGripperWeld);
+    weld->SetAttribute("body1", panda::kGripperTarget);
+    weld->SetAttribute("body2", panda::kHandBody);
+    weld->SetAttribute("solref", "0.005 1");
+    addPandaGripperHardware(doc, config.servo);
+  } else {
+    appendUrdfRobot(urdf, doc);
+    addPandaHardware(doc, chain.limits(), chain.jointNames(), config.servo);
+  }
   addCamera(root, config.camera);
 
   for (size_t i = 0; i < config.extra_mjcf.size(); ++i) {

@@ -25,6 +25,8 @@ struct SceneConfig {
   std::string scenes_dir;  // defaults to scenesDir()
   CameraConfig camera;
   PandaServoGains servo;
+  // The Panda's hand alone as a mocap body (grasp trials), instead of the arm on the table.
+  bool floating_gripper = false;
   std::vector<std::string> extra_mjcf;  // fragments with a <mujoco> root, merged into the scene
 };
 

@@ -40,10 +40,10 @@ void setShape(tinyxml2::XMLElement* g, const urdf::Geometry& geometry, const std
 }
 
 void appendLink(const UrdfModel& urdf, const urdf::LinkConstSharedPtr& link, tinyxml2::XMLElement* parent,
-                tinyxml2::XMLElement* equality) {
+                tinyxml2::XMLElement* equality, bool root = false) {
   tinyxml2::XMLElement* body = parent->InsertNewChildElement("body");
   body->SetAttribute("name", link->name.c_str());
-  if (const urdf::JointSharedPtr& j = link->parent_joint) {
+  if (const urdf::JointSharedPtr& j = root ? nullptr : link->parent_joint) {
     setPose(body, j->parent_to_joint_origin_transform);
     const std::string key = "joint '" + j->name + "'";
     if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::PRISMATIC ||
@@ -111,22 +111,24 @@ void appendLink(const UrdfModel& urdf, const urdf::LinkConstSharedPtr& link, tin
 
 // URDF neighbours never collide with each other (as MoveIt treats adjacent links). MuJoCo filters only
 // direct parents, and not at all where the parent is welded to the world or is a massless fixed link.
-void excludeNeighbours(const urdf::LinkConstSharedPtr& link, tinyxml2::XMLElement* contact) {
-  if (!link->collision_array.empty()) {
+// Ancestors above `top` are not in the document.
+void excludeNeighbours(const urdf::LinkConstSharedPtr& link, tinyxml2::XMLElement* contact, const urdf::LinkConstSharedPtr& top) {
+  if (!link->collision_array.empty() && link != top) {
     urdf::LinkConstSharedPtr ancestor = link->getParent();
-    while (ancestor && ancestor->collision_array.empty()) ancestor = ancestor->getParent();
+    while (ancestor && ancestor->collision_array.empty() && ancestor != top) ancestor = ancestor->getParent();
+    if (ancestor && ancestor->collision_array.empty()) ancestor = nullptr;
     if (ancestor) {
       tinyxml2::XMLElement* e = contact->InsertNewChildElement("exclude");
       e->SetAttribute("body1", ancestor->name.c_str());
       e->SetAttribute("body2", link->name.c_str());
     }
   }
-  for (const urdf::LinkSharedPtr& child : link->child_links) excludeNeighbours(child, contact);
+  for (const urdf::LinkSharedPtr& child : link->child_links) excludeNeighbours(child, contact, top);
 }
 
 }  // namespace
 
-void appendUrdfRobot(const UrdfModel& urdf, tinyxml2::XMLDocument& doc) {
+void appendUrdfRobot(const UrdfModel& urdf, tinyxml2::XMLDocument& doc, const std::string& root_link) {
   tinyxml2::XMLElement* root = doc.FirstChildElement("mujoco");
   if (!root) root = doc.InsertEndChild(doc.NewElement("mujoco"))->ToElement();
   // URDF angles are radians and its joints have ranges: the document must read them so (MJCF's default
@@ -140,8 +142,10 @@ void appendUrdfRobot(const UrdfModel& urdf, tinyxml2::XMLDocument& doc) {
   if (!compiler->Attribute("autolimits")) compiler->SetAttribute("autolimits", "true");
   tinyxml2::XMLElement* worldbody = mjcf::section(root, "worldbody");
   tinyxml2::XMLElement* equality = mjcf::section(root, "equality");
-  appendLink(urdf, urdf.model->getRoot(), worldbody, equality);
-  excludeNeighbours(urdf.model->getRoot(), mjcf::section(root, "contact"));
+  const urdf::LinkConstSharedPtr top = root_link.empty() ? urdf.model->getRoot() : urdf.model->getLink(root_link);
+  if (!top) throw InputError(urdf.source, "link '" + root_link + "'", "no such link");
+  appendLink(urdf, top, worldbody, equality, true);
+  excludeNeighbours(top, mjcf::section(root, "contact"), top);
   if (!equality->FirstChildElement()) root->DeleteChild(equality);
 }
 

@@ -9,6 +9,8 @@
 // nearest colliding ancestor are excluded.
 #include <tinyxml2.h>
 
+#include <string>
+
 #include "controller/kinematics/urdf_model.h"
 
 namespace handover {
@@ -20,6 +22,7 @@ constexpr int kCollisionGroup = 3;
 // <worldbody> of `doc`'s <mujoco> root, and mimic joints to its <equality>; sets <compiler angle="radian"
 // autolimits="true"> where the document does not say. Throws InputError for what MJCF cannot express
 // here (meshes, floating joints) and for a document whose angles are in degrees.
-void appendUrdfRobot(const UrdfModel& urdf, tinyxml2::XMLDocument& doc);
+// With `root_link`, only that link's subtree, its root at the world origin.
+void appendUrdfRobot(const UrdfModel& urdf, tinyxml2::XMLDocument& doc, const std::string& root_link = "");
 
 }  // namespace handover

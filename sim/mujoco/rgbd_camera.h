@@ -24,11 +24,15 @@ class RgbdCamera final : public FrameSource {
   RgbdCamera& operator=(const RgbdCamera&) = delete;
 
   bool capture(RgbdFrame& frame) override;
+  // Renders only the pixels of `region` (the same pixels as the full image's, by an off-axis frustum
+  // over that part of the image); the rest of the frame is left without returns. The renderer's cost
+  // follows the pixels drawn: a vision stack that reads only a region of interest need not pay for all.
+  bool capture(RgbdFrame& frame, const PixelRect& region);
   const CameraIntrinsics& intrinsics() const { return intrinsics_; }
   Pose cameraPose() const;  // T_base_camera, optical convention (x right, y down, z forward)
 
  private:
-  void readRows(bool with_depth);
+  void readRows(const PixelRect& r, bool with_depth);
 
   World& world_;
   int camera_id_;

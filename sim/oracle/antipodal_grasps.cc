@@ -9,17 +9,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-void addBoxSurface(const Eigen::Vector3d& c, const Eigen::Vector3d& h, double spacing, std::vector<Eigen::Vector3d>& out) {
-  Eigen::Vector3i n;
-  for (int i = 0; i < 3; ++i) n[i] = std::max(1, static_cast<int>(std::ceil(2 * h[i] / spacing)));
-  for (int i = 0; i <= n.x(); ++i)
-    for (int j = 0; j <= n.y(); ++j)
-      for (int k = 0; k <= n.z(); ++k) {
-        if (i != 0 && i != n.x() && j != 0 && j != n.y() && k != 0 && k != n.z()) continue;  // surface only
-        out.push_back(c + Eigen::Vector3d(-h.x() + 2 * h.x() * i / n.x(), -h.y() + 2 * h.y() * j / n.y(), -h.z() + 2 * h.z() * k / n.z()));
-      }
-}
-
 Pose tcpFrame(const Eigen::Vector3d& p, const Eigen::Vector3d& approach, const Eigen::Vector3d& closing) {
   Pose T = Pose::Identity();
   const Eigen::Vector3d z = approach.normalized();
@@ -107,16 +96,6 @@ std::vector<Candidate> candidatesOnPart(const ObjectPart& part, double max_objec
 }
 
 }  // namespace
-
-std::vector<Eigen::Vector3d> GripperGeometry::surfacePoints(double width, double spacing) const {
-  std::vector<Eigen::Vector3d> points;
-  const double z_centre = finger_tip - finger_length / 2;
-  for (double side : {1.0, -1.0})
-    addBoxSurface({0, side * (width / 2 + finger_thickness / 2), z_centre},
-                  {finger_breadth / 2, finger_thickness / 2, finger_length / 2}, spacing, points);
-  addBoxSurface({0, 0, hand_centre_z}, hand_half_extents, spacing, points);
-  return points;
-}
 
 std::vector<ObjectGrasp> sampleAntipodalGrasps(const ObjectSpec& object, const GripperGeometry& gripper,
                                                const GraspSamplingConfig& c) {

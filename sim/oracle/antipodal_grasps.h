@@ -7,24 +7,10 @@
 
 #include "controller/common/config_fields.h"
 #include "controller/common/types.h"
+#include "perception/gripper_geometry.h"
 #include "sim/scenario/object_spec.h"
 
 namespace handover {
-
-// The gripper as the grasp checks see it, in the TCP frame (z approach, y closing).
-struct GripperGeometry {
-  double max_width = 0.08;        // m between the pads, fully open
-  double finger_length = 0.053;   // m, from the fingertip back toward the hand
-  double finger_tip = 0.008;      // m the fingertips reach past the TCP
-  double finger_thickness = 0.018, finger_breadth = 0.021;
-  Eigen::Vector3d hand_half_extents{0.031, 0.102, 0.033};
-  double hand_centre_z = -0.072;  // m, the hand body's centre on the TCP's z
-  double pad_length = 0.03;       // m of finger pad from the tip
-  // How far the pads' middle lies behind the TCP along the approach.
-  double padOffset() const { return pad_length / 2 - finger_tip; }
-  // Points on the surfaces of both fingers (open to `width`) and of the hand body, about `spacing` apart.
-  std::vector<Eigen::Vector3d> surfacePoints(double width, double spacing = 0.01) const;
-};
 
 struct ObjectGrasp {
   Pose T_object_tcp = Pose::Identity();

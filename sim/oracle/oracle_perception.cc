@@ -43,7 +43,7 @@ std::vector<GraspCandidate> OracleGraspSource::generate(double /*t: the world's 
         break;
       }
     }
-    if (ok) out.push_back({T, grasps_[i].score, static_cast<int>(i)});
+    if (ok) out.push_back({T, grasps_[i].score, static_cast<int>(i), grasps_[i].width});
   }
   return out;
 }

@@ -1,0 +1,45 @@
+#include "app/frame_files.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "app/cli_args.h"
+#include "perception/io/image_io.h"
+
+namespace handover::cli {
+namespace {
+
+nlohmann::json cameraJson(const RgbdFrame& f, const mjModel* m) {
+  const CameraIntrinsics& K = f.intrinsics;
+  nlohmann::json T = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) T.push_back({f.T_base_camera(r, 0), f.T_base_camera(r, 1), f.T_base_camera(r, 2), f.T_base_camera(r, 3)});
+  nlohmann::json geoms = nlohmann::json::object();
+  for (int i = 0; i < m->ngeom; ++i) {
+    const char* name = mj_id2name(m, mjOBJ_GEOM, i);
+    geoms[std::to_string(i)] = name ? name : "";
+  }
+  return {{"intrinsics", {{"width", K.width}, {"height", K.height}, {"fx", K.fx}, {"fy", K.fy}, {"cx", K.cx}, {"cy", K.cy}}},
+          {"T_base_camera", T},
+          {"time_s", f.time},
+          {"depth_png", "uint16 millimetres along the optical axis, 0 = no return"},
+          {"segmentation_ids_png", "uint16 MuJoCo geom id + 1, 0 = background"},
+          {"geom_names", geoms}};
+}
+
+}  // namespace
+
+void makeOutputDir(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw UsageError("--out '" + dir.string() + "': cannot create directory: " + ec.message());
+}
+
+void writeFrameFiles(const RgbdFrame& frame, const World& world, const std::filesystem::path& dir) {
+  writeColorPng(frame, (dir / "color.png").string());
+  writeDepthPng(frame, (dir / "depth.png").string());
+  writeSegmentationPng(frame, (dir / "segmentation.png").string());
+  writeSegmentationIdsPng(frame, (dir / "segmentation_ids.png").string());
+  std::ofstream((dir / "camera.json").string()) << cameraJson(frame, world.model()).dump(2) << "\n";
+}
+
+}  // namespace handover::cli
