@@ -5,13 +5,14 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "controller/pipeline/methods.h"
+#include "benchmarks/harness/perception_suite.h"
 #include "benchmarks/harness/suite.h"
 #include "sim/mjcf/scene_builder.h"
 
 namespace handover::cli {
 
 int runBench(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"suite", "methods", "trials", "successes", "jobs", "out", "config", "quiet"});
+  const Args args(argc, argv, 2, {"suite", "methods", "trials", "successes", "jobs", "out", "config", "quiet", "perception"});
   SuiteOptions o;
   o.suite = args.text("suite");
   suiteScenarios(o.suite, scenesDir());  // unknown suite: exit 2 before any work
@@ -27,6 +28,17 @@ int runBench(int argc, char** argv) {
   EpisodeConfig config;
   if (args.has("config")) config = loadEpisodeConfig(args.text("config"));
   if (args.has("perception")) config.perception = perceptionOption(args.text("perception"));
+  if (o.suite == "perception") {
+    PerceptionSuiteOptions p;
+    p.out = o.out;
+    p.jobs = o.jobs;
+    p.progress = o.progress;
+    if (!o.methods.empty()) p.method = o.methods.front();
+    const PerceptionSuiteReport r = runPerceptionSuite(p, config);
+    std::cout << "perception: " << r.scenarios_run << " scenarios run, " << r.scenarios_reused << " reused; " << o.out
+              << "/summary.md, summary.csv\n";
+    return 0;
+  }
   const SuiteReport r = runSuite(o, config);
   std::cout << o.suite << ": " << r.episodes_run << " episodes run, " << r.episodes_reused << " reused; "
             << o.out << "/summary.md, summary.csv, configurations.csv";

@@ -41,7 +41,7 @@ int runRender(int argc, char** argv) {
   if (!camera.capture(frame)) throw std::runtime_error("rendering failed");
 
   makeOutputDir(out);
-  writeFrameFiles(frame, world, out);
+  writeFrameFiles(frame, geomNames(world), out);
   std::cout << "rendered " << frame.intrinsics.width << "x" << frame.intrinsics.height << " to " << out.string()
             << " (color.png, depth.png, segmentation.png, segmentation_ids.png, camera.json)\n";
   return 0;

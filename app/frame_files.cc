@@ -9,15 +9,12 @@
 namespace handover::cli {
 namespace {
 
-nlohmann::json cameraJson(const RgbdFrame& f, const mjModel* m) {
+nlohmann::json cameraJson(const RgbdFrame& f, const std::vector<std::string>& names) {
   const CameraIntrinsics& K = f.intrinsics;
   nlohmann::json T = nlohmann::json::array();
   for (int r = 0; r < 4; ++r) T.push_back({f.T_base_camera(r, 0), f.T_base_camera(r, 1), f.T_base_camera(r, 2), f.T_base_camera(r, 3)});
   nlohmann::json geoms = nlohmann::json::object();
-  for (int i = 0; i < m->ngeom; ++i) {
-    const char* name = mj_id2name(m, mjOBJ_GEOM, i);
-    geoms[std::to_string(i)] = name ? name : "";
-  }
+  for (size_t i = 0; i < names.size(); ++i) geoms[std::to_string(i)] = names[i];
   return {{"intrinsics", {{"width", K.width}, {"height", K.height}, {"fx", K.fx}, {"fy", K.fy}, {"cx", K.cx}, {"cy", K.cy}}},
           {"T_base_camera", T},
           {"time_s", f.time},
@@ -34,12 +31,22 @@ void makeOutputDir(const std::filesystem::path& dir) {
   if (ec) throw UsageError("--out '" + dir.string() + "': cannot create directory: " + ec.message());
 }
 
-void writeFrameFiles(const RgbdFrame& frame, const World& world, const std::filesystem::path& dir) {
+std::vector<std::string> geomNames(const World& world) {
+  std::vector<std::string> names;
+  const mjModel* m = world.model();
+  for (int i = 0; i < m->ngeom; ++i) {
+    const char* name = mj_id2name(m, mjOBJ_GEOM, i);
+    names.push_back(name ? name : "");
+  }
+  return names;
+}
+
+void writeFrameFiles(const RgbdFrame& frame, const std::vector<std::string>& geom_names, const std::filesystem::path& dir) {
   writeColorPng(frame, (dir / "color.png").string());
   writeDepthPng(frame, (dir / "depth.png").string());
   writeSegmentationPng(frame, (dir / "segmentation.png").string());
   writeSegmentationIdsPng(frame, (dir / "segmentation_ids.png").string());
-  std::ofstream((dir / "camera.json").string()) << cameraJson(frame, world.model()).dump(2) << "\n";
+  std::ofstream((dir / "camera.json").string()) << cameraJson(frame, geom_names).dump(2) << "\n";
 }
 
 }  // namespace handover::cli

@@ -2,6 +2,8 @@
 // The files `render` and `perceive` write for one frame: color.png, depth.png (uint16 mm),
 // segmentation.png, segmentation_ids.png (uint16 geom id + 1) and camera.json.
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "perception/rgbd_frame.h"
 #include "sim/mujoco/world.h"
@@ -10,6 +12,8 @@ namespace handover::cli {
 
 // Creates `dir` if needed; throws UsageError if it cannot.
 void makeOutputDir(const std::filesystem::path& dir);
-void writeFrameFiles(const RgbdFrame& frame, const World& world, const std::filesystem::path& dir);
+// `geom_names` name the segmentation's ids in camera.json.
+void writeFrameFiles(const RgbdFrame& frame, const std::vector<std::string>& geom_names, const std::filesystem::path& dir);
+std::vector<std::string> geomNames(const World& world);
 
 }  // namespace handover::cli

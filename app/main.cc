@@ -23,7 +23,7 @@ constexpr const char* kUsage =
     "         [--perception vision|oracle]\n"
     "                                        one handover episode; methods: mpc, mpc-r, mpc-goalset, yang2021,\n"
     "                                        yang2021-r; writes DIR/episode.json (exit 1 if the handover failed)\n"
-    "  bench  --suite location|rotation|household|smoke --out DIR [--methods a,b,...] [--trials N]\n"
+    "  bench  --suite location|rotation|household|smoke|perception --out DIR [--methods a,b,...] [--trials N]\n"
     "         [--successes K] [--jobs N] [--config episode.yaml] [--perception vision|oracle] [--quiet 1]\n"
     "                                        the paper's protocol: trials per configuration until K successes (cap\n"
     "                                        N), episodes in parallel, resumable; summary.md/.csv per method\n"

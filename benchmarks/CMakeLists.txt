@@ -1,5 +1,5 @@
 # The harness: episodes (the multi-rate loop, metrics, episode.json) and suites.
-add_library(handover_harness harness/episode_config.cc harness/episode_json.cc harness/episode_perception.cc harness/grasp_trial.cc
+add_library(handover_harness harness/episode_config.cc harness/episode_json.cc harness/episode_perception.cc harness/grasp_trial.cc harness/perceive.cc harness/perception_suite.cc harness/write_file.cc
   harness/episode_runner.cc
   harness/motion_metrics.cc harness/stats.cc harness/suite.cc)
 target_include_directories(handover_harness PUBLIC ${PROJECT_SOURCE_DIR})
@@ -12,3 +12,9 @@ foreach(name bench_kinematics bench_physics bench_render bench_mpc)
   target_link_libraries(${name} PRIVATE handover_sim handover_mpc handover_motion benchmark::benchmark
     benchmark::benchmark_main)
 endforeach()
+
+# The yardstick (BM_RobotScenePhysicsStep) and the report of every benchmark in its units.
+add_library(handover_yardstick micro/yardstick.cc)
+target_link_libraries(handover_yardstick PUBLIC handover_sim benchmark::benchmark)
+add_executable(bench_perception micro/bench_perception.cc)
+target_link_libraries(bench_perception PRIVATE handover_harness handover_yardstick)

@@ -133,7 +133,7 @@ TEST(Cli, RunAndBenchRejectUnknownNamesWithCode2) {
   for (const Case& c : {Case{"run --scenario " + scenario + " --method rrt", "unknown method (known: mpc, mpc-r, mpc-goalset, yang2021, yang2021-r)"},
                         Case{"run --method mpc", "missing required option '--scenario'"},
                         Case{"run --scenario " + scenario + " --method mpc --seed -4", "--seed"},
-                        Case{"bench --suite everything --out /tmp/handover_never_written", "unknown suite (known: location, rotation, household, smoke)"},
+                        Case{"bench --suite everything --out /tmp/handover_never_written", "unknown suite (known: location, rotation, household, smoke, perception)"},
                         Case{"bench --suite smoke --methods mpc,foo --out /tmp/handover_never_written", "--methods: foo: unknown method"},
                         Case{"bench --suite smoke", "missing required option '--out'"}}) {
     const Result r = run(c.args);
@@ -161,6 +161,44 @@ TEST(Cli, RunWritesEpisodeJson) {
   for (const char* key : {"mean", "median", "p95", "max"}) EXPECT_TRUE(j["tcp_jerk"].contains(key)) << key;
   EXPECT_TRUE(j["failure"].is_null());
   EXPECT_TRUE(j["compute"].contains("grasp_generation"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, PerceiveWritesMasksCloudGraspsAndStageTimes) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "handover_cli_perceive";
+  std::filesystem::remove_all(dir);
+  const std::string scenario = std::string(HANDOVER_TEST_SCENES_DIR) + "/scenarios/location_banana_center_end.yaml";
+  const Result r = run("perceive --scenario " + scenario + " --out " + dir.string() + " --width 480 --height 270");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"color.png", "depth.png", "segmentation_ids.png", "camera.json", "hand_mask.png", "object_mask.png",
+                        "object_cloud.ply", "grasps.json", "perception.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  // Masks: 8-bit, the frame's size, the hand and the object found.
+  for (const char* mask : {"hand_mask.png", "object_mask.png"}) {
+    const cv::Mat m = cv::imread((dir / mask).string(), cv::IMREAD_UNCHANGED);
+    EXPECT_EQ(m.type(), CV_8UC1) << mask;
+    EXPECT_EQ(m.cols, 480);
+    EXPECT_EQ(m.rows, 270);
+    EXPECT_GT(cv::countNonZero(m), 50) << mask;
+  }
+  std::ifstream report((dir / "perception.json").string());
+  const nlohmann::json j = nlohmann::json::parse(report);
+  EXPECT_TRUE(j["hand_tracked"].get<bool>());
+  EXPECT_GT(j["iou_hand"].get<double>(), 0.9);
+  EXPECT_GT(j["iou_object"].get<double>(), 0.85);
+  for (const char* stage : {"render_with_truth", "body_tracking", "segmentation", "point_cloud", "grasp_generation"})
+    EXPECT_GE(j["ms"][stage].get<double>(), 0.0) << stage;
+  std::ifstream grasps_in((dir / "grasps.json").string());
+  const nlohmann::json grasps = nlohmann::json::parse(grasps_in)["grasps"];
+  ASSERT_GT(grasps.size(), 0u);
+  EXPECT_EQ(grasps.size(), j["grasps"].get<size_t>());
+  for (const char* key : {"pose", "score", "width_m", "id"}) EXPECT_TRUE(grasps[0].contains(key)) << key;
+  std::ifstream ply((dir / "object_cloud.ply").string());
+  std::string first;
+  std::getline(ply, first);
+  EXPECT_EQ(first, "ply");
+  EXPECT_EQ(run("perceive --out " + dir.string()).code, 2);
+  EXPECT_EQ(run("perceive --scenario " + scenario + " --out " + dir.string() + " --at -1").code, 2);
   std::filesystem::remove_all(dir);
 }
 

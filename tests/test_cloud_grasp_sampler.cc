@@ -41,7 +41,7 @@ TEST(CloudGraspSampler, GraspsOnABoxCloseAcrossItsThinSideClearOfHandAndTable) {
   for (double x = 0.55; x <= 0.65; x += 0.008)
     for (double y = -0.05; y <= 0.05; y += 0.008) hand.push_back({x, y, 0.18});
   const CloudGraspSampler sampler;
-  const std::vector<CloudGrasp> grasps = sampler.sample({box, normals, hand, {}});
+  const std::vector<CloudGrasp> grasps = sampler.sample({box, normals, hand, {}, kCamera});
   ASSERT_GE(grasps.size(), 3u);
   for (const CloudGrasp& g : grasps) {
     const Eigen::Vector3d closing = g.T_base_grasp.linear().col(1), approach = g.T_base_grasp.linear().col(2);
@@ -63,7 +63,7 @@ TEST(CloudGraspSampler, GraspsOnABoxCloseAcrossItsThinSideClearOfHandAndTable) {
 
 TEST(CloudGraspSampler, TooFewPointsGiveNoGrasps) {
   const std::vector<Eigen::Vector3d> three{{0.6, 0, 0.3}, {0.61, 0, 0.3}, {0.6, 0.01, 0.3}};
-  EXPECT_TRUE(CloudGraspSampler().sample({three, estimateNormals(three, 0.02, kCamera), {}, {}}).empty());
+  EXPECT_TRUE(CloudGraspSampler().sample({three, estimateNormals(three, 0.02, kCamera), {}, {}, kCamera}).empty());
   EXPECT_TRUE(CloudGraspSampler().sample({}).empty());
 }
 
@@ -79,7 +79,7 @@ TEST(GraspTracker, GraspsKeepTheirIdsAndFollowTheObjectAsItTurns) {
     const Pose T = at({0.6 + 0.005 * k, 0, 0.3}, 4.0 * M_PI / 180 * k);
     const std::vector<Eigen::Vector3d> cloud = visibleBox(T, half);
     const std::vector<GraspCandidate> grasps =
-        tracker.update({cloud, estimateNormals(cloud, 0.02, kCamera), {}, {}}, Eigen::Vector3d(k ? 0.005 : 0, 0, 0));
+        tracker.update({cloud, estimateNormals(cloud, 0.02, kCamera), {}, {}, kCamera}, Eigen::Vector3d(k ? 0.005 : 0, 0, 0));
     ASSERT_FALSE(grasps.empty()) << "update " << k;
     EXPECT_LT(Eigen::AngleAxisd(tracker.objectPose().linear()).angle() - 4.0 * M_PI / 180 * k, 0.03) << "update " << k;
     if (k == 0) {

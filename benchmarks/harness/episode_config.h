@@ -22,7 +22,7 @@ struct EpisodeConfig {
   double time_limit_s = 25.0;      // timeout (HandoverSim uses 13 s; the paper's baseline needs ~13 s)
   double no_grasp_s = 4.0;         // presented hand with no usable grasp this long: no_grasp
   // vision: the vision stack on rendered frames; oracle: simulator truth with noise.
-  std::string perception = "oracle";
+  std::string perception = "vision";
   ModuleRate body_tracking{15, 0.05};
   ModuleRate segmentation{9, 0.05};      // vision: a frame is rendered and segmented at this rate
   ModuleRate grasp_generation{5, 0.15};  // oracle: segmentation and grasp generation as one delay

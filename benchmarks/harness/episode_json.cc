@@ -43,6 +43,11 @@ nlohmann::json toJson(const EpisodeResult& r, bool timing) {
                     {"dropouts_occluded", r.tracking.dropouts_occluded}, {"clear_frames", r.tracking.clear_frames},
                     {"dropouts_clear", r.tracking.dropouts_clear}, {"error_m", statsJson(r.tracking.error_m)}}},
       {"task_log", r.task_log},
+      {"segmentation", {{"frames_waiting", r.segmentation.frames_waiting}, {"hand_iou_waiting", r.segmentation.hand_iou_waiting},
+                        {"object_iou_waiting", r.segmentation.object_iou_waiting},
+                        {"frames_approaching", r.segmentation.frames_approaching},
+                        {"hand_iou_approaching", r.segmentation.hand_iou_approaching},
+                        {"object_iou_approaching", r.segmentation.object_iou_approaching}}},
   };
   if (timing) {
     nlohmann::json compute = nlohmann::json::object();

@@ -8,6 +8,7 @@
 #include "controller/kinematics/kinematic_chain.h"
 #include "perception/vision/hand_region.h"
 #include "perception/vision/vision_stack.h"
+#include "sim/mujoco/ground_truth_masks.h"
 #include "sim/mujoco/rgbd_camera.h"
 #include "sim/oracle/oracle_perception.h"
 #include "sim/sensors/skeleton_tracker.h"
@@ -78,10 +79,11 @@ class OracleEpisodePerception final : public EpisodePerception {
 class VisionEpisodePerception final : public EpisodePerception {
  public:
   VisionEpisodePerception(const EpisodeConfig& c, HandoverWorld& world, SimRobot& robot, const std::string& camera,
-                          const UrdfModel& urdf, const std::vector<std::string>& joints, uint64_t tracker_seed)
+                          const UrdfModel& urdf, const std::vector<std::string>& joints, uint64_t tracker_seed, bool measure)
       : world_(world),
         robot_(robot),
-        camera_(world.world(), camera, c.camera_width, c.camera_height, RenderOptions{false, false}),
+        camera_(world.world(), camera, c.camera_width, c.camera_height, RenderOptions{measure, false}),
+        measure_(measure),
         tracker_(world, c.skeleton, tracker_seed),
         vision_(c.vision, urdf, joints),
         tracking_(c.body_tracking, robot.period()),
@@ -120,6 +122,12 @@ class VisionEpisodePerception final : public EpisodePerception {
       auto segmented = std::make_shared<SegmentedFrame>();
       vision_.segment(frame_, state.q, robot_.readOnce().width, latest_hand_, *segmented);
       ms_segmentation_.push_back(vision_.lastTimings().segmentation);
+      if (measure_ && latest_hand_.tracked) {
+        const GroundTruthMasks truth = groundTruthMasks(world_.world(), frame_);
+        if (truth.hand_pixels + truth.object_pixels > 0)
+          measured_.push_back({k, maskIou(segmented->segmentation.hand_mask, truth.hand),
+                               maskIou(segmented->segmentation.object_mask, truth.object)});
+      }
       segmented_queue_.push(k + segmentation_.latency, std::move(segmented));
     }
     std::shared_ptr<SegmentedFrame> ready;
@@ -135,11 +143,14 @@ class VisionEpisodePerception final : public EpisodePerception {
   }
   const std::map<std::string, std::vector<double>>& computeTimes() const override { return ms_; }
   const std::vector<TrackingSample>& tracking() const override { return samples_; }
+  std::vector<SegmentationSample> segmentation() const override { return measured_; }
 
  private:
   HandoverWorld& world_;
   SimRobot& robot_;
   RgbdCamera camera_;
+  bool measure_;
+  std::vector<SegmentationSample> measured_;
   SkeletonTracker tracker_;
   VisionStack vision_;
   Schedule tracking_, segmentation_, generation_;
@@ -159,7 +170,7 @@ class VisionEpisodePerception final : public EpisodePerception {
 
 std::unique_ptr<EpisodePerception> makeEpisodePerception(const EpisodeConfig& config, HandoverWorld& world, SimRobot& robot,
                                                          const std::string& camera_name, uint64_t tracker_seed,
-                                                         uint64_t grasp_seed) {
+                                                         uint64_t grasp_seed, bool measure_segmentation) {
   if (config.perception == "oracle")
     return std::make_unique<OracleEpisodePerception>(config, world, robot.period(), tracker_seed, grasp_seed);
   static const UrdfModel urdf = loadUrdfFile(pandaUrdfPath(scenesDir()));
@@ -167,7 +178,8 @@ std::unique_ptr<EpisodePerception> makeEpisodePerception(const EpisodeConfig& co
     const auto names = KinematicChain::fromUrdf(urdf).jointNames();
     return std::vector<std::string>(names.begin(), names.end());
   }();
-  return std::make_unique<VisionEpisodePerception>(config, world, robot, camera_name, urdf, joints, tracker_seed);
+  return std::make_unique<VisionEpisodePerception>(config, world, robot, camera_name, urdf, joints, tracker_seed,
+                                                   measure_segmentation);
 }
 
 }  // namespace handover

@@ -20,6 +20,12 @@ struct TrackingSample {
   double error_m = 0;  // reported palm to true palm, when tracked
 };
 
+// One segmented frame measured against the renderer's masks.
+struct SegmentationSample {
+  long tick = 0;
+  double hand_iou = 0, object_iou = 0;
+};
+
 class EpisodePerception {
  public:
   virtual ~EpisodePerception() = default;
@@ -30,12 +36,14 @@ class EpisodePerception {
   virtual const std::map<std::string, std::vector<double>>& computeTimes() const = 0;
   // Every body-tracking output so far.
   virtual const std::vector<TrackingSample>& tracking() const = 0;
+  // Segmentation against the renderer's masks, when measured (vision only).
+  virtual std::vector<SegmentationSample> segmentation() const { return {}; }
 };
 
 // The perception the configuration names (episode.perception: vision | oracle); the seeds derive from
 // the episode's. `world` and `robot` must outlive it.
 std::unique_ptr<EpisodePerception> makeEpisodePerception(const EpisodeConfig& config, HandoverWorld& world, SimRobot& robot,
                                                          const std::string& camera_name, uint64_t tracker_seed,
-                                                         uint64_t grasp_seed);
+                                                         uint64_t grasp_seed, bool measure_segmentation = false);
 
 }  // namespace handover

@@ -51,6 +51,19 @@ TrackingStats trackingStats(const std::vector<TrackingSample>& samples, const st
   return t;
 }
 
+SegmentationStats segmentationStats(const std::vector<SegmentationSample>& samples, const std::vector<long>& approach_ticks) {
+  SegmentationStats s;
+  for (const SegmentationSample& m : samples) {
+    const bool approaching = std::binary_search(approach_ticks.begin(), approach_ticks.end(), m.tick);
+    (approaching ? s.hand_iou_approaching : s.hand_iou_waiting) += m.hand_iou;
+    (approaching ? s.object_iou_approaching : s.object_iou_waiting) += m.object_iou;
+    ++(approaching ? s.frames_approaching : s.frames_waiting);
+  }
+  if (s.frames_waiting) s.hand_iou_waiting /= s.frames_waiting, s.object_iou_waiting /= s.frames_waiting;
+  if (s.frames_approaching) s.hand_iou_approaching /= s.frames_approaching, s.object_iou_approaching /= s.frames_approaching;
+  return s;
+}
+
 std::string viewerCameraMjcf() {
   const Eigen::Vector3d eye(0.95, -0.80, 0.70), target(0.50, 0.0, 0.30);
   return "<mujoco><worldbody><camera name='viewer' pos='" + mjcf::vec(eye) + "' xyaxes='" + lookAtXyAxes(eye, target) +
@@ -77,7 +90,8 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   const double dt = robot.period();
 
   const std::unique_ptr<EpisodePerception> perception = makeEpisodePerception(
-      config, *handover, robot, scene.camera.name, streamSeed(seed, scenario.seed, 2), streamSeed(seed, scenario.seed, 1));
+      config, *handover, robot, scene.camera.name, streamSeed(seed, scenario.seed, 2), streamSeed(seed, scenario.seed, 1),
+      options.measure_segmentation);
 
   PipelineScene known;
   known.table = boxObstacleFromGeom(world, "table_top");
@@ -119,6 +133,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   double min_hand_distance = std::numeric_limits<double>::infinity();
   int occlusion_checks = 0, occluded = 0;
   std::vector<long> occluded_ticks;  // tracking ticks with the camera-palm line through the robot
+  std::vector<long> approach_ticks;  // ticks the task spent in Approach
 
   EpisodeResult result;
   result.scenario = scenario.name;
@@ -127,6 +142,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   RobotState state;
   RgbdFrame frame;
   bool opening_checked = false;
+  TaskState traced_state = TaskState::kWait;
 
   long k = 0;
   for (; k <= limit; ++k) {
@@ -139,6 +155,17 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
       world.step();
     }
 
+    if (trace && task.state() != traced_state) {
+      traced_state = task.state();
+      std::fprintf(stderr, "%6.3f -> %s", t, taskStateName(traced_state));
+      if (traced_state == TaskState::kGraspForward && task.target()) {
+        const Pose& G = task.target()->T_base_grasp;
+        const Eigen::Quaterniond q(G.linear());
+        std::fprintf(stderr, " grasp %d at %.4f %.4f %.4f quat %.4f %.4f %.4f %.4f", task.target()->id, G.translation().x(),
+                     G.translation().y(), G.translation().z(), q.w(), q.x(), q.y(), q.z());
+      }
+      std::fprintf(stderr, "\n");
+    }
     if (trace && k % trace_every == 0) {
       const Pose T = robot.tcpPoseTruth();
       const GripperState gs = robot.readOnce();
@@ -155,6 +182,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
       }
       std::fprintf(stderr, "\n");
     }
+    if (task.state() == TaskState::kApproach) approach_ticks.push_back(k);
     // Metrics, from the robot's first move on.
     const bool working = task.times().approach_started >= 0;
     if (working) motion.add(robot.tcpPoseTruth().translation());
@@ -223,6 +251,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   for (const auto& [module, samples] : perception->computeTimes()) ms[module] = samples;
   result.perception = config.perception;
   result.tracking = trackingStats(perception->tracking(), occluded_ticks);
+  result.segmentation = segmentationStats(perception->segmentation(), approach_ticks);
   for (auto& [module, samples] : ms) result.compute.push_back({module, summarize(samples)});
   result.sim_time_s = world.time();
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();

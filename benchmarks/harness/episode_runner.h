@@ -33,6 +33,14 @@ struct TrackingStats {
   Stats error_m;
 };
 
+// Segmentation IoU of the frames the vision stack segmented with a tracked hand, by what the robot was
+// doing: waiting (the hand presented, the robot at home) or approaching.
+struct SegmentationStats {
+  int frames_waiting = 0, frames_approaching = 0;
+  double hand_iou_waiting = 0, object_iou_waiting = 0;  // means
+  double hand_iou_approaching = 0, object_iou_approaching = 0;
+};
+
 struct EpisodeResult {
   std::string scenario, method;
   std::string perception;  // vision | oracle
@@ -47,6 +55,7 @@ struct EpisodeResult {
   std::vector<HandoverEvent> events;
   std::vector<ContactEpisode> contacts;  // robot-human contact: links, human geoms, peak force
   TrackingStats tracking;
+  SegmentationStats segmentation;  // with EpisodeOptions::measure_segmentation
   std::vector<ModuleTiming> compute;
   double sim_time_s = 0, wall_time_s = 0;
   int rejected_commands = 0;
@@ -56,6 +65,9 @@ struct EpisodeResult {
 struct EpisodeOptions {
   std::string record_path;  // MP4 from a viewer camera; empty: no video
   int video_width = 640, video_height = 360;
+  // Vision: also render the renderer's segmentation of every frame and measure the masks against it
+  // (a second render pass; for the perception benchmark, not for timing).
+  bool measure_segmentation = false;
 };
 
 // Throws InputError for an unknown method or bad configuration.

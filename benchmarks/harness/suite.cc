@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "benchmarks/harness/episode_json.h"
+#include "benchmarks/harness/write_file.h"
 #include "controller/pipeline/methods.h"
 #include "controller/common/input_error.h"
 #include "sim/mjcf/scene_builder.h"
@@ -36,17 +37,6 @@ struct Config {
 
 fs::path episodePath(const std::string& out, const Config& c, int seed) {
   return fs::path(out) / "episodes" / c.scenario / c.method / ("seed_" + std::to_string(seed) + ".json");
-}
-
-void writeWhole(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
 }
 
 std::string minutes(double s) {
@@ -141,13 +131,14 @@ void writeSummaries(const SuiteOptions& o, const std::vector<Config>& configs) {
 
 }  // namespace
 
-std::string suiteNames() { return "location, rotation, household, smoke"; }
+std::string suiteNames() { return "location, rotation, household, smoke, perception"; }
 
 std::vector<std::string> suiteScenarios(const std::string& suite, const std::string& scenes_dir) {
   std::string prefix;
   if (suite == "location") prefix = "location_";
   else if (suite == "rotation") prefix = "rotation_";
   else if (suite == "household") prefix = "household_";
+  else if (suite == "perception") prefix = "";  // every shipped scenario
   else if (suite == "smoke")
     return {scenes_dir + "/scenarios/location_cracker_box_center_bottom.yaml",
             scenes_dir + "/scenarios/location_pepper_bottle_center_lying.yaml"};

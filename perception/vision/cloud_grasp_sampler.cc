@@ -184,21 +184,30 @@ std::vector<CloudGrasp> CloudGraspSampler::sample(const GraspScene& scene, int p
   Eigen::Vector3d outward(centroid.x(), centroid.y(), 0);
   outward = outward.norm() > 1e-6 ? outward.normalized() : Eigen::Vector3d::UnitX();
   const Eigen::Vector3d down = -Eigen::Vector3d::UnitZ();
-  std::vector<Eigen::Vector3d> approaches{down, outward, (outward + down).normalized()};
-  for (double yaw : {kPi / 4, -kPi / 4}) {
-    const Eigen::Vector3d turned = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * outward;
-    approaches.push_back(turned);
-    approaches.push_back((turned + down).normalized());
-  }
   // The object's axes: eigenvectors of its normals' scatter (a box's face normals; a cylinder's axis and
   // two across it). The points' own principal axes are skewed by what the camera does not see.
   Eigen::Matrix3d normal_scatter = Eigen::Matrix3d::Zero();
   for (const Eigen::Vector3d& n : normals) normal_scatter += n * n.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(normal_scatter);
   const std::vector<Eigen::Vector3d> axes{eig.eigenvectors().col(2), eig.eigenvectors().col(1), eig.eigenvectors().col(0)};
+  // Approaches: top-down, from the robot's side (straight and turned 45 degrees either way), and along
+  // the object's axes into it from the robot's side or the top; not from below or behind. Diagonals
+  // onto a box's edges are left out: the pads would close on the edge.
+  const double separation = std::cos(c.axis_separation_deg * kPi / 180);
+  std::vector<Eigen::Vector3d> approaches;
+  const Eigen::Vector3d sight = scene.camera ? Eigen::Vector3d((centroid - *scene.camera).normalized()) : Eigen::Vector3d::Zero();
+  auto addApproach = [&](Eigen::Vector3d a) {
+    if (a.dot(outward + down) < 0) a = -a;
+    if (a.z() > 0.3 || a.dot(outward) < c.min_outward_approach || a.dot(sight) < 0) return;
+    if (std::none_of(approaches.begin(), approaches.end(), [&](const Eigen::Vector3d& k) { return k.dot(a) > separation; }))
+      approaches.push_back(a);
+  };
+  addApproach(down);
+  addApproach(outward);
+  for (double yaw : {kPi / 4, -kPi / 4}) addApproach(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * outward);
+  for (const Eigen::Vector3d& e : axes) addApproach(e);
   std::vector<int> slab, piece;
   int orientation = 0;
-  const double separation = std::cos(c.axis_separation_deg * kPi / 180);
   for (const Eigen::Vector3d& a : approaches) {
     // Closing directions: the axes across this approach, each once.
     std::vector<Eigen::Vector3d> closing;

@@ -6,10 +6,13 @@
 // finger's breadth is slid across the object; the points
 // in the slab are split along the closing direction where they leave gaps; each piece narrower than
 // the open gripper is a candidate, the pads placed `depth` past its first surface and centred on it.
+// Approaches come from the camera's side of the object: from the other side the gripper would meet
+// surfaces first that the camera did not see (a face seen edge-on looks like a thin sheet from there).
 // A candidate survives if its contacts are faces under the pads (or edges of faces the camera cannot
 // see) and the open fingers and the hand body hold no object, hand or table point. Score in [0, 1]:
 // contact faces seen at both ends or one, points under the pads (support), room left in the stroke.
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "controller/common/config_fields.h"
@@ -32,7 +35,7 @@ struct CloudGraspConfig {
   // |normal . closing| at an end of the piece: at least face_alignment, a face under the pad (within the
   // friction cone, about 30 degrees); at most edge_alignment, edges of faces turned away; between, slanted.
   double face_alignment = 0.85, edge_alignment = 0.4;
-  int min_points = 6;              // points between the pads
+  int min_points = 6;              // points between the fingers
   int max_grasps = 60;             // best first, after suppressing near-duplicates
 };
 void fields(ConfigFields& f, CloudGraspConfig& c);
@@ -42,6 +45,7 @@ void fields(ConfigFields& f, CloudGraspConfig& c);
 struct GraspScene {
   std::vector<Eigen::Vector3d> object, normals, hand;
   std::function<bool(const Eigen::Vector3d&)> hidden_hand;  // may be empty: nothing hidden
+  std::optional<Eigen::Vector3d> camera = std::nullopt;     // where the cloud was seen from
 };
 
 struct CloudGrasp {

@@ -67,8 +67,9 @@ std::vector<GraspCandidate> GraspTracker::update(const GraspScene& scene, const 
     });
     if (!known) kept_.push_back({next_id_++, T_base_object_.inverse() * g.T_base_grasp, g.score, g.width, 0});
   }
-  for (const Kept& k : kept_)
-    if (k.misses == 0) out.push_back({T_base_object_ * k.T_object_grasp, k.score, k.id, k.width});
+  // Every kept grasp, also one that did not fit this cloud (occluded by the arm, say): carried by the
+  // object's motion, it stays selectable until forgotten.
+  for (const Kept& k : kept_) out.push_back({T_base_object_ * k.T_object_grasp, k.score, k.id, k.width});
   std::sort(out.begin(), out.end(), [](const GraspCandidate& a, const GraspCandidate& b) {
     return a.score != b.score ? a.score > b.score : a.id < b.id;
   });

@@ -2,8 +2,9 @@
 // Temporally consistent grasps (the paper's temporally consistent grasp generation): grasps are kept in
 // the object's frame, carried by the object's motion estimated from cloud to cloud (ICP, started from
 // the tracked hand's motion), re-placed and re-scored on each new cloud, and given stable ids; new
-// candidates join only where no kept grasp already is. A grasp that no longer fits for a few updates
-// is forgotten. The selected grasp therefore does not jump between updates.
+// candidates join only where no kept grasp already is. A grasp that does not fit one cloud (the arm
+// hides part of the object) is still reported, carried by the object's motion; one that fits no cloud
+// for `forget_after` updates is forgotten. The selected grasp therefore does not jump between updates.
 #include <vector>
 
 #include "controller/common/config_fields.h"

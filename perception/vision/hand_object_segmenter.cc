@@ -90,9 +90,13 @@ void HandObjectSegmenter::segment(const RgbdFrame& frame, const HandObservation&
   u0_ = std::max(roi.u0, valid.u0), u1_ = std::min(roi.u1, valid.u1);
   v0_ = std::max(roi.v0, valid.v0), v1_ = std::min(roi.v1, valid.v1);
   if (u1_ <= u0_ || v1_ <= v0_) return;
-  labels_.assign(n, kNone);
-  component_.assign(n, -1);
+  // Per-pixel buffers at the frame's size, reset only in the region (the rest is never read).
+  if (labels_.size() != n) labels_.assign(n, kNone), component_.assign(n, -1), rows_.assign(n, 0.0f);
   points_.resize(n);
+  for (int v = v0_; v < v1_; ++v) {
+    std::fill_n(&labels_[static_cast<size_t>(v) * w + u0_], u1_ - u0_, kNone);
+    std::fill_n(&component_[static_cast<size_t>(v) * w + u0_], u1_ - u0_, -1);
+  }
 
   // Label every pixel of the region: near the palm, above the table, off the robot; skin or not.
   // Depths a point of the region can have: the palm's, give or take the region's extent.
@@ -147,7 +151,8 @@ void HandObjectSegmenter::segment(const RgbdFrame& frame, const HandObservation&
 
   // The hand's surface grown by a few pixels (separable min over the hand's depths).
   const int grow = c.hand_grow;
-  std::vector<float> rows(n, 0.0f);
+  std::vector<float>& rows = rows_;
+  for (int v = std::max(0, v0_ - grow); v < std::min(h, v1_ + grow); ++v) std::fill_n(&rows[static_cast<size_t>(v) * w], w, 0.0f);
   auto nearer = [](float a, float b) { return a == 0 ? b : b == 0 ? a : std::min(a, b); };
   for (int v = v0_; v < v1_; ++v)
     for (int u = u0_; u < u1_; ++u) {

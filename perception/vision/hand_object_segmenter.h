@@ -68,6 +68,7 @@ class HandObjectSegmenter {
   std::vector<uint8_t> labels_;
   std::vector<Eigen::Vector3f> points_;  // base frame per pixel of the region of interest
   std::vector<int> component_, stack_, members_;
+  std::vector<float> rows_;  // the hand's depth grown along rows
   int u0_ = 0, u1_ = 0, v0_ = 0, v1_ = 0;  // region of interest, [u0, u1) x [v0, v1)
 };
 

@@ -1,6 +1,7 @@
 #include "perception/vision/rigid_icp.h"
 
 #include <Eigen/SVD>
+#include <algorithm>
 
 #include "perception/vision/voxel_index.h"
 
@@ -24,6 +25,8 @@ Pose kabsch(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vect
 }
 
 namespace {
+
+constexpr size_t kMaxSourcePoints = 300;
 
 // One linearised point-to-plane step: the small motion (rotation vector w, translation t) minimising
 // sum ((p + w x p + t - q) . n)^2.
@@ -63,8 +66,10 @@ IcpResult alignRigid(const std::vector<Eigen::Vector3d>& source, const std::vect
     b.clear();
     n.clear();
     double sum2 = 0;
-    for (const Eigen::Vector3d& s : source) {
-      const Eigen::Vector3d p = r.motion * s;
+    // Every stride-th source point: a few hundred pin a rigid motion down.
+    const size_t stride = std::max<size_t>(1, source.size() / kMaxSourcePoints);
+    for (size_t si = 0; si < source.size(); si += stride) {
+      const Eigen::Vector3d p = r.motion * source[si];
       double d = 0;
       const int j = index.nearest(p, max_distance, &d);
       if (j < 0 || (planes && (*target_normals)[j].isZero())) continue;

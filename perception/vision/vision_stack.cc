@@ -58,6 +58,7 @@ std::vector<GraspCandidate> VisionStack::grasps(const SegmentedFrame& frame) {
                                  c.outlier_neighbours);
   cloud_.normals = estimateNormals(cloud_.object, c.normal_radius, frame.T_base_camera.translation());
   cloud_.hand = voxelDownsample(frame.segmentation.hand_points.points, c.voxel);
+  cloud_.camera = frame.T_base_camera.translation();
   // Behind the hand's visible surface, as far as a hand reaches, the hand may be where the camera cannot see.
   const Pose T_camera_base = frame.T_base_camera.inverse();
   const CameraIntrinsics K = frame.intrinsics;

@@ -7,7 +7,7 @@
 episode:
   time_limit_s: 25                 # timeout
   no_grasp_s: 4                    # a presented hand with no usable grasp this long: no_grasp
-  perception: oracle               # vision: the vision stack on rendered frames; oracle: simulator truth
+  perception: vision               # vision: the vision stack on rendered frames; oracle: simulator truth
   body_tracking: {rate_hz: 15, latency_s: 0.05}
   segmentation: {rate_hz: 9, latency_s: 0.05}       # vision: a frame rendered and segmented
   grasp_generation: {rate_hz: 5, latency_s: 0.15}   # oracle: segmentation and grasp generation as one delay
@@ -73,7 +73,7 @@ vision:
     min_outward_approach: -0.2     # as the oracle: not approached from behind the object
     face_alignment: 0.85           # |normal . closing| at a contact: a face under the pad from this on
     edge_alignment: 0.4            # up to this, edges of faces turned away; between: slanted, refused
-    min_points: 6                  # points between the pads
+    min_points: 6                  # points between the fingers
     max_grasps: 60
   tracking:
     icp_max_distance: 0.02         # m between corresponding points of consecutive clouds

@@ -1,0 +1,60 @@
+#include "benchmarks/micro/yardstick.h"
+
+#include <cstdio>
+
+#include "sim/mjcf/scene_builder.h"
+#include "sim/mujoco/sim_robot.h"
+
+namespace handover {
+
+void robotScenePhysicsStep(benchmark::State& state) {
+  auto world = World::fromXml(buildSceneMjcf({}), "default scene");
+  const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenesDir()));
+  SimRobot robot(*world, chain);
+  robot.configure();
+  robot.activate();
+  RobotState s;
+  JointVelocities cmd;
+  for (auto _ : state) {
+    robot.read(s);
+    robot.write(cmd);
+    world->step();
+  }
+  // Real-time factor: simulated seconds per wall second = steps/s * timestep.
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["realtime_factor"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * world->timestep(), benchmark::Counter::kIsRate);
+}
+
+void RatioReporter::ReportRuns(const std::vector<Run>& runs) {
+  ConsoleReporter::ReportRuns(runs);
+  for (const Run& r : runs) {
+    if (r.run_type != Run::RT_Iteration || r.iterations <= 0) continue;
+    double t = r.real_accumulated_time / static_cast<double>(r.iterations);
+    const auto per_sim = r.counters.find("sim_s_per_iteration");  // a benchmark of whole episodes
+    if (per_sim != r.counters.end() && per_sim->second.value > 0) t /= per_sim->second.value;
+    times_.emplace_back(r.benchmark_name(), t);
+  }
+}
+
+void RatioReporter::Finalize() {
+  ConsoleReporter::Finalize();
+  double yardstick = 0;
+  for (const auto& [name, t] : times_)
+    if (name.rfind("BM_RobotScenePhysicsStep", 0) == 0) yardstick = t;
+  if (yardstick <= 0) return;
+  std::printf("\nIn robot-scene physics steps (BM_RobotScenePhysicsStep = %.1f us in this run):\n", yardstick * 1e6);
+  for (const auto& [name, t] : times_) std::printf("  %-60s %10.2f\n", name.c_str(), t / yardstick);
+}
+
+int runBenchmarksWithRatios(int argc, char** argv) {
+  benchmark::RegisterBenchmark("BM_RobotScenePhysicsStep", robotScenePhysicsStep)->MinTime(1.0);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}
+
+}  // namespace handover

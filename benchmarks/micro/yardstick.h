@@ -1,0 +1,29 @@
+#pragma once
+// The project's speed yardstick, BM_RobotScenePhysicsStep: one physics step of the robot scene with the
+// Panda holding home through SimRobot. Machines differ several-fold; speeds are quoted as multiples of
+// this step measured in the same run. Every micro-benchmark binary registers it and, through
+// RatioReporter, prints each benchmark's time in these units after the table.
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <string>
+
+namespace handover {
+
+void robotScenePhysicsStep(benchmark::State& state);
+
+// Console output plus, at the end, every benchmark's real time over the yardstick's (per simulated
+// second for a benchmark that sets the counter sim_s_per_iteration).
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override;
+  void Finalize() override;
+
+ private:
+  std::vector<std::pair<std::string, double>> times_;  // name, real seconds per iteration
+};
+
+// main() of a micro-benchmark binary: Google Benchmark's flags, the yardstick, the ratios.
+int runBenchmarksWithRatios(int argc, char** argv);
+
+}  // namespace handover
