@@ -9,11 +9,6 @@ namespace handover {
 
 // One point per occupied cell of size `cell`: the mean of its points. Output in a fixed order.
 std::vector<Eigen::Vector3d> voxelDownsample(const std::vector<Eigen::Vector3d>& points, double cell);
-// The same with a normal per point: each cell's mean normal (zero normals left out; zero if all are).
-void voxelDownsample(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& normals, double cell,
-                     std::vector<Eigen::Vector3d>& out_points, std::vector<Eigen::Vector3d>& out_normals);
-// Keeps the points (and their normals) with at least `min_neighbours` others within `radius`.
-void removeIsolated(std::vector<Eigen::Vector3d>& points, std::vector<Eigen::Vector3d>& normals, double radius, int min_neighbours);
 // Keeps the points with at least `min_neighbours` others within `radius`.
 std::vector<Eigen::Vector3d> removeIsolated(const std::vector<Eigen::Vector3d>& points, double radius, int min_neighbours);
 // Unit normal per point from the smallest eigenvector of its neighbours' covariance (within `radius`),

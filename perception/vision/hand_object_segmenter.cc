@@ -64,22 +64,6 @@ void HandObjectSegmenter::keepComponents(const RgbdFrame& frame, Label label, Ke
     }
 }
 
-Eigen::Vector3d HandObjectSegmenter::imageNormal(const RgbdFrame& frame, int u, int v) const {
-  // The cross product of the surface's tangents along the image rows and columns, s pixels each way.
-  constexpr int s = 2;
-  if (u - s < u0_ || u + s >= u1_ || v - s < v0_ || v + s >= v1_) return Eigen::Vector3d::Zero();
-  const int i = frame.index(u, v);
-  const int neighbours[4] = {frame.index(u - s, v), frame.index(u + s, v), frame.index(u, v - s), frame.index(u, v + s)};
-  for (int j : neighbours)
-    if (labels_[j] != kObject || std::abs(frame.depth[j] - frame.depth[i]) > config_.depth_jump) return Eigen::Vector3d::Zero();
-  const Eigen::Vector3f du = points_[neighbours[1]] - points_[neighbours[0]], dv = points_[neighbours[3]] - points_[neighbours[2]];
-  Eigen::Vector3d n = du.cross(dv).cast<double>();
-  if (n.norm() < 1e-12) return Eigen::Vector3d::Zero();
-  n.normalize();
-  const Eigen::Vector3d to_camera = frame.T_base_camera.translation() - points_[i].cast<double>();
-  return n.dot(to_camera) < 0 ? Eigen::Vector3d(-n) : n;
-}
-
 void HandObjectSegmenter::segment(const RgbdFrame& frame, const HandObservation& hand, const RobotBodyModel& robot,
                                   Segmentation& out) {
   const CameraIntrinsics& K = frame.intrinsics;
@@ -92,7 +76,6 @@ void HandObjectSegmenter::segment(const RgbdFrame& frame, const HandObservation&
   out.object_mask.assign(n, 0);
   out.hand_pixels = out.object_pixels = 0;
   out.object_points = {};
-  out.object_normals.clear();
   out.hand_points = {};
   out.hand_depth.assign(n, 0.0f);
   if (!hand.tracked || frame.depth.size() != n || frame.rgb.size() != 3 * n || w < 1 || h < 1) return;
@@ -197,7 +180,6 @@ void HandObjectSegmenter::segment(const RgbdFrame& frame, const HandObservation&
         out.object_mask[i] = 1;
         ++out.object_pixels;
         out.object_points.points.push_back(points_[i].cast<double>());
-        out.object_normals.push_back(imageNormal(frame, u, v));
         out.object_points.pixels.push_back(i);
       }
     }

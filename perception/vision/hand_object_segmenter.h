@@ -44,9 +44,6 @@ struct Segmentation {
   std::vector<uint8_t> object_mask;  // 1 = the object in hand
   int hand_pixels = 0, object_pixels = 0;
   PointCloud object_points;          // base frame, every object pixel
-  // Surface normal per object point (toward the camera) from its image neighbours; zero where they are
-  // not all object at the same depth.
-  std::vector<Eigen::Vector3d> object_normals;
   PointCloud hand_points;            // base frame, every hand pixel
   // The hand's visible surface depth around its pixels (the mask grown by `hand_grow` pixels, the nearest
   // hand depth around), 0 elsewhere: what lies behind it may be hidden hand.
@@ -63,7 +60,6 @@ class HandObjectSegmenter {
 
  private:
   enum Label : uint8_t { kNone = 0, kHand = 1, kObject = 2 };
-  Eigen::Vector3d imageNormal(const RgbdFrame& frame, int u, int v) const;
   // Keeps the components of `label` (depth-connected) that satisfy `keep`, sets the rest to kNone.
   template <typename Keep>
   void keepComponents(const RgbdFrame& frame, Label label, Keep keep);

@@ -19,6 +19,7 @@ void fields(ConfigFields& f, VisionConfig& c) {
   f.field("voxel", c.voxel, 0.001, 0.05);
   f.field("outlier_radius", c.outlier_radius, 0.001, 0.1);
   f.field("outlier_neighbours", c.outlier_neighbours, 0, 100);
+  f.field("normal_radius", c.normal_radius, 0.002, 0.1);
   f.field("hidden_hand_depth", c.hidden_hand_depth, 0, 1);
   f.field("min_cloud_points", c.min_cloud_points, 3, 100000);
   section(f, "grasps", c.grasps);
@@ -53,10 +54,9 @@ void VisionStack::segment(const RgbdFrame& frame, const Vec7& q, double gripper_
 std::vector<GraspCandidate> VisionStack::grasps(const SegmentedFrame& frame) {
   auto start = std::chrono::steady_clock::now();
   const VisionConfig& c = config_;
-  // Normals from the image (each pixel's neighbours), averaged per cell: no neighbour search in 3D.
-  voxelDownsample(frame.segmentation.object_points.points, frame.segmentation.object_normals, c.voxel, cloud_.object,
-                  cloud_.normals);
-  removeIsolated(cloud_.object, cloud_.normals, c.outlier_radius, c.outlier_neighbours);
+  cloud_.object = removeIsolated(voxelDownsample(frame.segmentation.object_points.points, c.voxel), c.outlier_radius,
+                                 c.outlier_neighbours);
+  cloud_.normals = estimateNormals(cloud_.object, c.normal_radius, frame.T_base_camera.translation());
   cloud_.hand = voxelDownsample(frame.segmentation.hand_points.points, c.voxel);
   cloud_.camera = frame.T_base_camera.translation();
   // Behind the hand's visible surface, as far as a hand reaches, the hand may be where the camera cannot see.

@@ -21,6 +21,7 @@ struct VisionConfig {
   double voxel = 0.008;           // m: the object's cloud is downsampled to one point per cell
   double outlier_radius = 0.02;   // m: points with fewer than outlier_neighbours others this close go
   int outlier_neighbours = 3;
+  double normal_radius = 0.02;    // m, neighbourhood of the surface normals
   double hidden_hand_depth = 0.1; // m behind the hand's visible surface that may still be hand
   int min_cloud_points = 20;      // fewer: no grasps from this frame
   CloudGraspConfig grasps;

@@ -57,6 +57,7 @@ vision:
   voxel: 0.008                     # m: the object's cloud, one point per cell
   outlier_radius: 0.02             # m: points with fewer than outlier_neighbours others this close go
   outlier_neighbours: 3
+  normal_radius: 0.02              # m, neighbourhood of the surface normals
   hidden_hand_depth: 0.1           # m behind the hand's visible surface that may still be hand
   min_cloud_points: 20             # fewer: no grasps from this frame
   grasps:
