@@ -60,4 +60,30 @@ TEST(VoxelIndex, EmptyAndNegativeCoordinates) {
 }
 
 }  // namespace
+// Every point is a member of exactly one cell, and each cell's `around` holds every point within one cell
+// size of each member (negative coordinates included: the key decode must undo the offset).
+TEST(VoxelIndex, EachCellSeesItsMembersAndAllTheirNeighbours) {
+  const std::vector<Eigen::Vector3d> points = randomPoints(2000, 3);
+  const double cell = 0.02;
+  VoxelIndex index(cell);
+  index.build(points);
+  std::vector<int> member_of(points.size(), 0);
+  int cells = 0;
+  index.forEachCell([&](const std::vector<int>& members, const std::vector<int>& around) {
+    ++cells;
+    const std::set<int> near(around.begin(), around.end());
+    for (int m : members) {
+      ++member_of[m];
+      ASSERT_TRUE(near.count(m));
+      for (int j = 0; j < static_cast<int>(points.size()); ++j) {
+        if ((points[j] - points[m]).norm() <= cell) {
+          ASSERT_TRUE(near.count(j)) << m << " misses " << j;
+        }
+      }
+    }
+  });
+  EXPECT_GT(cells, 100);
+  for (int n : member_of) EXPECT_EQ(n, 1);
+}
+
 }  // namespace handover

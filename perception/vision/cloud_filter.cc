@@ -30,12 +30,18 @@ std::vector<Eigen::Vector3d> voxelDownsample(const std::vector<Eigen::Vector3d>&
 std::vector<Eigen::Vector3d> removeIsolated(const std::vector<Eigen::Vector3d>& points, double radius, int min_neighbours) {
   VoxelIndex index(radius);
   index.build(points);
+  std::vector<char> keep(points.size(), 0);
+  const double r2 = radius * radius;
+  index.forEachCell([&](const std::vector<int>& members, const std::vector<int>& around) {
+    for (int i : members) {
+      int neighbours = -1;  // the point itself
+      for (int j : around) neighbours += (points[j] - points[i]).squaredNorm() <= r2;
+      keep[i] = neighbours >= min_neighbours;
+    }
+  });
   std::vector<Eigen::Vector3d> out;
-  for (size_t i = 0; i < points.size(); ++i) {
-    int neighbours = -1;  // the point itself
-    index.forEachWithin(points[i], radius, [&](int) { ++neighbours; });
-    if (neighbours >= min_neighbours) out.push_back(points[i]);
-  }
+  for (size_t i = 0; i < points.size(); ++i)
+    if (keep[i]) out.push_back(points[i]);
   return out;
 }
 
@@ -44,23 +50,31 @@ std::vector<Eigen::Vector3d> estimateNormals(const std::vector<Eigen::Vector3d>&
   VoxelIndex index(radius);
   index.build(points);
   std::vector<Eigen::Vector3d> normals(points.size(), Eigen::Vector3d::Zero());
-  for (size_t i = 0; i < points.size(); ++i) {
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
-    int n = 0;
-    index.forEachWithin(points[i], radius, [&](int j) {
-      mean += points[j];
-      second += points[j] * points[j].transpose();
-      ++n;
-    });
-    if (n < 3) continue;
-    mean /= n;
-    const Eigen::Matrix3d covariance = second / n - mean * mean.transpose();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance);
-    Eigen::Vector3d normal = eig.eigenvectors().col(0);  // smallest eigenvalue first
-    if (normal.dot(viewpoint - points[i]) < 0) normal = -normal;
-    normals[i] = normal.normalized();
-  }
+  const double r2 = radius * radius;
+  index.forEachCell([&](const std::vector<int>& members, const std::vector<int>& around) {
+    for (int i : members) {
+      // The neighbours' scatter about the point itself (small numbers: well conditioned).
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+      int n = 0;
+      for (int j : around) {
+        const Eigen::Vector3d d = points[j] - points[i];
+        if (d.squaredNorm() > r2) continue;
+        sum += d;
+        second.noalias() += d * d.transpose();
+        ++n;
+      }
+      if (n < 3) continue;
+      const Eigen::Vector3d mean = sum / n;
+      const Eigen::Matrix3d covariance = second / n - mean * mean.transpose();
+      // Closed-form 3x3 eigen decomposition: a tenth of the iterative solver's time, ample for normals.
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+      eig.computeDirect(covariance);
+      Eigen::Vector3d normal = eig.eigenvectors().col(0);  // smallest eigenvalue first
+      if (normal.dot(viewpoint - points[i]) < 0) normal = -normal;
+      normals[i] = normal.normalized();
+    }
+  });
   return normals;
 }
 

@@ -15,6 +15,7 @@ void VoxelIndex::build(const std::vector<Eigen::Vector3d>& points) {
   size_t capacity = 16;
   while (capacity < 2 * points.size()) capacity *= 2;
   table_.assign(capacity, Cell{});
+  cells_.clear();
   const size_t mask = capacity - 1;
   for (size_t s = 0; s < order_.size();) {
     const std::uint64_t k = keys[order_[s]];
@@ -23,6 +24,7 @@ void VoxelIndex::build(const std::vector<Eigen::Vector3d>& points) {
     size_t i = slot(k, mask);
     while (table_[i].key != ~0ull) i = (i + 1) & mask;
     table_[i] = Cell{k, static_cast<std::uint32_t>(s), static_cast<std::uint32_t>(e)};
+    cells_.push_back(table_[i]);
     s = e;
   }
 }

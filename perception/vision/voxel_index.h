@@ -35,6 +35,26 @@ class VoxelIndex {
           }
         }
   }
+  // For every occupied cell: f(members, around), the indices of its points and of every point in it and
+  // the 26 cells around it (a superset of each member's neighbours within one cell). Per-point queries
+  // over a whole cloud cost a 27-cell look-up per cell, not per point.
+  template <typename F>
+  void forEachCell(F f) const {
+    std::vector<int> members, around;
+    for (const Cell& c : cells_) {
+      members.assign(order_.begin() + c.begin, order_.begin() + c.end);
+      around.clear();
+      const int cx = static_cast<int>((c.key >> 42) & 0x1FFFFF) - (1 << 20), cy = static_cast<int>((c.key >> 21) & 0x1FFFFF) - (1 << 20),
+                cz = static_cast<int>(c.key & 0x1FFFFF) - (1 << 20);
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz) {
+            size_t begin, end;
+            if (cellRange(key(cx + dx, cy + dy, cz + dz), begin, end)) around.insert(around.end(), order_.begin() + begin, order_.begin() + end);
+          }
+      f(members, around);
+    }
+  }
   // Whether any point lies within `radius` of p (stops at the first).
   bool anyWithin(const Eigen::Vector3d& p, double radius) const;
   // The nearest point within max_distance, or -1.
@@ -57,6 +77,7 @@ class VoxelIndex {
   const std::vector<Eigen::Vector3d>* points_ = nullptr;
   std::vector<int> order_;   // point indices, sorted by cell
   std::vector<Cell> table_;  // power-of-two size, at most half full
+  std::vector<Cell> cells_;  // the occupied cells, in key order
 };
 
 }  // namespace handover
