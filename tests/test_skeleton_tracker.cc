@@ -2,6 +2,7 @@
 // predicted when partly hidden, and lost when something stands between the camera and all of it.
 #include <gtest/gtest.h>
 
+#include "controller/kinematics/inverse_kinematics.h"
 #include "sim/mjcf/scene_builder.h"
 #include "sim/mujoco/rgbd_camera.h"
 #include "sim/sensors/skeleton_tracker.h"
@@ -10,6 +11,7 @@
 namespace handover {
 namespace {
 
+using testing_support::HandoverRig;
 using testing_support::kScenes;
 using testing_support::scenario;
 
@@ -83,6 +85,42 @@ TEST(SkeletonTracker, APartlyHiddenHandIsStillTracked) {
   EXPECT_FALSE(tracker.lastVisibility().palm);
   EXPECT_TRUE(tracker.lastVisibility().wrist || tracker.lastVisibility().tip);
   EXPECT_LT((o.p_base_hand - tracker.lastTruth()).norm(), 0.06);
+}
+
+// The robot's own arm as the occluder: the gripper posed on the camera's line of sight to the palm,
+// `fraction` of the way, its fingers toward the hand (as when it reaches in front of the camera);
+// fraction 0: the arm at home.
+bool trackedWithGripperOnTheLine(double fraction, bool* ik_ok) {
+  HandoverRig rig(scenario("object: banana\nholding: middle\nlocation: center\nseed: 4\n"));
+  rig.handover->human().placeAt(rig.handover->human().motion().handoverPoseTime());
+  RgbdCamera camera(rig.world(), "rgbd", 640, 360, {false, false});
+  RgbdFrame frame;
+  EXPECT_TRUE(camera.capture(frame));  // where the camera is, in the robot base frame
+  const Eigen::Vector3d eye = frame.T_base_camera.translation(), palm = rig.handover->human().palmPose().translation();
+  const Eigen::Vector3d z = (palm - eye).normalized();
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+  Pose target = Pose::Identity();
+  target.linear() << x, z.cross(x), z;
+  target.translation() = eye + fraction * (palm - eye);
+  const IkResult ik = fraction > 0 ? solveIk(rig.chain, target, pandaHome()) : IkResult{pandaHome(), true};
+  *ik_ok = ik.converged;
+  const mjModel* m = rig.world().model();
+  const auto names = rig.chain.jointNames();
+  for (int i = 0; i < kDof; ++i) rig.world().data()->qpos[m->jnt_qposadr[rig.world().id(mjOBJ_JOINT, names[i])]] = ik.q[i];
+  rig.world().forward();
+  EXPECT_TRUE(camera.capture(frame));
+  SkeletonTracker tracker(*rig.handover, {}, 1);
+  const bool tracked = tracker.observe(1.0, &frame).tracked;
+  const SkeletonVisibility& v = tracker.lastVisibility();
+  std::printf("gripper %.2f of the way: palm %d wrist %d tip %d\n", fraction, v.palm, v.wrist, v.tip);
+  return tracked;
+}
+
+TEST(SkeletonTracker, TheRobotsArmInFrontOfTheHandCausesADropout) {
+  bool ik_ok = false;
+  EXPECT_TRUE(trackedWithGripperOnTheLine(0, &ik_ok));  // the arm at home: the same hand is seen
+  EXPECT_FALSE(trackedWithGripperOnTheLine(0.7, &ik_ok));
+  EXPECT_TRUE(ik_ok);
 }
 
 }  // namespace
