@@ -10,6 +10,6 @@ target_link_libraries(handover_frame_io PUBLIC handover_perception
 
 # The vision stack: segmentation, clouds, grasps on clouds (runs on a real robot too).
 add_library(handover_vision vision/cloud_filter.cc vision/cloud_grasp_sampler.cc vision/grasp_tracker.cc
-  vision/hand_object_segmenter.cc vision/hand_region.cc vision/rigid_icp.cc vision/robot_body_model.cc vision/vision_stack.cc
+  vision/hand_object_segmenter.cc vision/hand_region.cc vision/object_axes.cc vision/rigid_icp.cc vision/robot_body_model.cc vision/vision_stack.cc
   vision/voxel_index.cc)
 target_link_libraries(handover_vision PUBLIC handover_perception handover_kinematics)

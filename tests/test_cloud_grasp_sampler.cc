@@ -61,6 +61,29 @@ TEST(CloudGraspSampler, GraspsOnABoxCloseAcrossItsThinSideClearOfHandAndTable) {
     for (size_t j = i + 1; j < grasps.size(); ++j) EXPECT_FALSE(sameGrasp(grasps[i].T_base_grasp, grasps[j].T_base_grasp, 0.03));
 }
 
+// The household box (7 x 12 x 9 cm) fits no 6 cm stroke; with the robot's arm in front of its +y half
+// the camera sees a 5 cm piece, which must not pass for the object's width.
+TEST(CloudGraspSampler, AnEndTheRobotHidesIsNotTheObjectsEnd) {
+  const Eigen::Vector3d half(0.035, 0.06, 0.045);
+  std::vector<Eigen::Vector3d> seen;
+  for (const Eigen::Vector3d& p : visibleBox(at({0.6, 0, 0.35}), half))
+    if (p.y() < -0.01) seen.push_back(p);
+  const std::vector<Eigen::Vector3d> normals = estimateNormals(seen, 0.02, kCamera);
+  GraspScene scene{seen, normals, {}, {}, kCamera};
+  const CloudGraspSampler sampler;
+  // Without knowing of the arm, the cut piece is taken for a thin object.
+  const std::vector<CloudGrasp> fooled = sampler.sample(scene);
+  int across_cut = 0;
+  for (const CloudGrasp& g : fooled) across_cut += std::abs(g.T_base_grasp.linear().col(1).y()) > 0.9;
+  EXPECT_GT(across_cut, 0);
+  // The arm: everything at y > -0.01 behind it as the camera looks.
+  scene.hidden_by_robot = [](const Eigen::Vector3d& p) { return p.y() > -0.01 && p.y() < 0.07 && p.z() > 0.25; };
+  for (const CloudGrasp& g : sampler.sample(scene)) {
+    EXPECT_LT(std::abs(g.T_base_grasp.linear().col(1).y()), 0.9) << "closes across the hidden end, width " << g.width;
+  }
+  std::printf("grasps across the cut: %d without the robot's occlusion, 0 with it\n", across_cut);
+}
+
 TEST(CloudGraspSampler, TooFewPointsGiveNoGrasps) {
   const std::vector<Eigen::Vector3d> three{{0.6, 0, 0.3}, {0.61, 0, 0.3}, {0.6, 0.01, 0.3}};
   EXPECT_TRUE(CloudGraspSampler().sample({three, estimateNormals(three, 0.02, kCamera), {}, {}, kCamera}).empty());

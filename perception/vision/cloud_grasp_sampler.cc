@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "controller/geometry/pose_distance.h"
+#include "perception/vision/object_axes.h"
 
 namespace handover {
 namespace {
@@ -39,6 +40,7 @@ void fields(ConfigFields& f, CloudGraspConfig& c) {
   f.field("hand_clearance", c.hand_clearance, 0, 0.1);
   f.field("table_height", c.table_height, -2, 2);
   f.field("table_clearance", c.table_clearance, 0, 0.2);
+  f.field("end_probe", c.end_probe, 0, 0.05);
   f.field("min_outward_approach", c.min_outward_approach, -1, 1);
   f.field("face_alignment", c.face_alignment, 0, 1);
   f.field("edge_alignment", c.edge_alignment, 0, 1);
@@ -136,6 +138,14 @@ bool CloudGraspSampler::place(const View& v, const std::vector<int>& piece, Clou
   if (between < c.min_points) return false;
   const double width = y_hi - y_lo;
   if (width > g.max_width - 2 * c.stroke_margin) return false;
+  // An end the robot's arm hides may not be the object's end (a box cut by the arm in front of it looks
+  // narrow): just past each end, between the pads' depths, the camera must see past the robot.
+  if (v.scene->hidden_by_robot) {
+    const double x = (x_sum / between);
+    for (double y : {y_lo - c.end_probe, y_hi + c.end_probe})
+      for (double z : {pad_lo, 0.5 * (pad_lo + z_hi), z_hi})
+        if (v.scene->hidden_by_robot(R * Eigen::Vector3d(x, y, z))) return false;
+  }
   // Contacts: each end of the piece seen as a face under the pad (normals along the closing direction:
   // in the friction cone), or as the edge of faces turned away from it (a face the camera cannot see,
   // parallel to the pad, as on a box); a slanted face (a corner between the two) would let the object
@@ -184,12 +194,9 @@ std::vector<CloudGrasp> CloudGraspSampler::sample(const GraspScene& scene, int p
   Eigen::Vector3d outward(centroid.x(), centroid.y(), 0);
   outward = outward.norm() > 1e-6 ? outward.normalized() : Eigen::Vector3d::UnitX();
   const Eigen::Vector3d down = -Eigen::Vector3d::UnitZ();
-  // The object's axes: eigenvectors of its normals' scatter (a box's face normals; a cylinder's axis and
-  // two across it). The points' own principal axes are skewed by what the camera does not see.
-  Eigen::Matrix3d normal_scatter = Eigen::Matrix3d::Zero();
-  for (const Eigen::Vector3d& n : normals) normal_scatter += n * n.transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(normal_scatter);
-  const std::vector<Eigen::Vector3d> axes{eig.eigenvectors().col(2), eig.eigenvectors().col(1), eig.eigenvectors().col(0)};
+  // The object's axes from its normals (a box's face normals; a cylinder's axis and two across it). The
+  // points' own principal axes are skewed by what the camera does not see.
+  const std::vector<Eigen::Vector3d> axes = objectAxes(normals);
   // Approaches: top-down, from the robot's side (straight and turned 45 degrees either way), and along
   // the object's axes into it from the robot's side or the top; not from below or behind. Diagonals
   // onto a box's edges are left out: the pads would close on the edge.
@@ -202,10 +209,12 @@ std::vector<CloudGrasp> CloudGraspSampler::sample(const GraspScene& scene, int p
     if (std::none_of(approaches.begin(), approaches.end(), [&](const Eigen::Vector3d& k) { return k.dot(a) > separation; }))
       approaches.push_back(a);
   };
+  // The object's axes first: a generic direction a few degrees off an axis would take its place and
+  // close across the object askew (wider than it is).
+  for (const Eigen::Vector3d& e : axes) addApproach(e);
   addApproach(down);
   addApproach(outward);
   for (double yaw : {kPi / 4, -kPi / 4}) addApproach(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * outward);
-  for (const Eigen::Vector3d& e : axes) addApproach(e);
   std::vector<int> slab, piece;
   int orientation = 0;
   for (const Eigen::Vector3d& a : approaches) {

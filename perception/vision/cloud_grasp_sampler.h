@@ -23,7 +23,8 @@ namespace handover {
 
 struct CloudGraspConfig {
   double depth = 0.02;             // m the pads' middle goes past the first surface (or to mid-part)
-  double stroke_margin = 0.01;     // m: a piece must be this much narrower than the open gripper
+  double stroke_margin = 0.01;     // m kept on each side: a piece must be twice this narrower than the
+                                   // open gripper (its seen width is uncertain by about a voxel)
   double gap = 0.012;              // m along the closing direction that separates pieces
   double slab_step = 0.012;        // m between slabs across the object
   double axis_separation_deg = 15; // closing directions closer than this to another count once
@@ -32,6 +33,7 @@ struct CloudGraspConfig {
   double table_height = 0.0;       // m
   double table_clearance = 0.01;   // m: no part of the gripper lower than this above the table
   double min_outward_approach = -0.2;  // as the oracle: no grasps approached from behind the object
+  double end_probe = 0.01;         // m past each end of a piece where the robot must not hide the view
   // |normal . closing| at an end of the piece: at least face_alignment, a face under the pad (within the
   // friction cone, about 30 degrees); at most edge_alignment, edges of faces turned away; between, slanted.
   double face_alignment = 0.85, edge_alignment = 0.4;
@@ -46,6 +48,9 @@ struct GraspScene {
   std::vector<Eigen::Vector3d> object, normals, hand;
   std::function<bool(const Eigen::Vector3d&)> hidden_hand;  // may be empty: nothing hidden
   std::optional<Eigen::Vector3d> camera = std::nullopt;     // where the cloud was seen from
+  // Whether the robot's body stands between the camera and a point (base frame): the object may go on
+  // there unseen. May be empty: the robot hides nothing.
+  std::function<bool(const Eigen::Vector3d&)> hidden_by_robot = nullptr;
 };
 
 struct CloudGrasp {

@@ -78,6 +78,7 @@ void HandObjectSegmenter::segment(const RgbdFrame& frame, const HandObservation&
   out.object_points = {};
   out.hand_points = {};
   out.hand_depth.assign(n, 0.0f);
+  out.robot_depth.assign(n, 0.0f);
   if (!hand.tracked || frame.depth.size() != n || frame.rgb.size() != 3 * n || w < 1 || h < 1) return;
 
   // The region of interest: the image of the sphere around the palm.
@@ -112,10 +113,14 @@ void HandObjectSegmenter::segment(const RgbdFrame& frame, const HandObservation&
     for (int u = u0_; u < u1_; ++u) {
       const int i = frame.index(u, v);
       const float z = frame.depth[i];
-      if (!(z > 0) || z < z_min || z > z_max) continue;
+      if (!(z > 0) || z > z_max) continue;
       const Eigen::Vector3d p = frame.T_base_camera * deprojectPixel(K, u, v, z);
-      if (p.z() < c.table_height + c.table_clearance || !inHandRegion(c.region, hand, p)) continue;
-      if ((p - robot.boundCentre()).norm() < robot_reach && robot.distance(p, c.robot_margin) < c.robot_margin) continue;
+      // The robot, in front of the region too: what it hides is unknown to the grasps.
+      if ((p - robot.boundCentre()).norm() < robot_reach && robot.distance(p, c.robot_margin) < c.robot_margin) {
+        out.robot_depth[i] = z;
+        continue;
+      }
+      if (z < z_min || p.z() < c.table_height + c.table_clearance || !inHandRegion(c.region, hand, p)) continue;
       points_[i] = p.cast<float>();
       const uint8_t* rgb = &frame.rgb[3 * static_cast<size_t>(i)];
       labels_[i] = isSkin(c, rgb[0], rgb[1], rgb[2]) ? kHand : kObject;

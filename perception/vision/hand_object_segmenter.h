@@ -48,6 +48,8 @@ struct Segmentation {
   // The hand's visible surface depth around its pixels (the mask grown by `hand_grow` pixels, the nearest
   // hand depth around), 0 elsewhere: what lies behind it may be hidden hand.
   std::vector<float> hand_depth;
+  // The robot's depth at its pixels in the region of interest, 0 elsewhere: behind it the camera sees nothing.
+  std::vector<float> robot_depth;
 };
 
 class HandObjectSegmenter {

@@ -12,6 +12,17 @@ double msSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+// A point's depth map value at its pixel (camera coordinates); 0 off the image, behind the camera or
+// where the map holds nothing.
+float depthAt(const CameraIntrinsics& K, const std::vector<float>& depth, const Eigen::Vector3d& p) {
+  if (p.z() <= 0.01 || depth.empty()) return 0;
+  const int u = static_cast<int>(std::lround(K.cx + K.fx * p.x() / p.z())), v = static_cast<int>(std::lround(K.cy + K.fy * p.y() / p.z()));
+  if (u < 0 || v < 0 || u >= K.width || v >= K.height) return 0;
+  return depth[static_cast<size_t>(v) * K.width + u];
+}
+
+constexpr double kBehindRobot = 0.005;  // m behind the robot's surface that it hides
+
 }  // namespace
 
 void fields(ConfigFields& f, VisionConfig& c) {
@@ -66,11 +77,14 @@ std::vector<GraspCandidate> VisionStack::grasps(const SegmentedFrame& frame) {
   const double reach = c.hidden_hand_depth;
   cloud_.hidden_hand = [T_camera_base, K, &depth, reach](const Eigen::Vector3d& p_base) {
     const Eigen::Vector3d p = T_camera_base * p_base;
-    if (p.z() <= 0.01 || depth.empty()) return false;
-    const int u = static_cast<int>(std::lround(K.cx + K.fx * p.x() / p.z())), v = static_cast<int>(std::lround(K.cy + K.fy * p.y() / p.z()));
-    if (u < 0 || v < 0 || u >= K.width || v >= K.height) return false;
-    const float surface = depth[static_cast<size_t>(v) * K.width + u];
+    const float surface = depthAt(K, depth, p);
     return surface > 0 && p.z() > surface && p.z() < surface + reach;
+  };
+  const std::vector<float>& robot_depth = frame.segmentation.robot_depth;
+  cloud_.hidden_by_robot = [T_camera_base, K, &robot_depth](const Eigen::Vector3d& p_base) {
+    const Eigen::Vector3d p = T_camera_base * p_base;
+    const float surface = depthAt(K, robot_depth, p);
+    return surface > 0 && p.z() > surface + kBehindRobot;
   };
   timings_.cloud = msSince(start);
   start = std::chrono::steady_clock::now();

@@ -62,7 +62,7 @@ vision:
   min_cloud_points: 20             # fewer: no grasps from this frame
   grasps:
     depth: 0.02                    # m the pads' middle goes past the first surface
-    stroke_margin: 0.01            # m: a piece must be this much narrower than the open gripper
+    stroke_margin: 0.01            # m kept on each side of a piece (twice this narrower than the open gripper)
     gap: 0.012                     # m along the closing direction that separates pieces
     slab_step: 0.012               # m between slabs across the object
     axis_separation_deg: 15        # closing directions: the object's axes, each once within this
@@ -71,6 +71,7 @@ vision:
     table_height: 0
     table_clearance: 0.01          # m: no part of the gripper lower than this above the table
     min_outward_approach: -0.2     # as the oracle: not approached from behind the object
+    end_probe: 0.01                # m past each end of a piece where the robot must not hide the view
     face_alignment: 0.85           # |normal . closing| at a contact: a face under the pad from this on
     edge_alignment: 0.4            # up to this, edges of faces turned away; between: slanted, refused
     min_points: 6                  # points between the fingers
