@@ -27,7 +27,7 @@ constexpr const char* kUsage =
     "         [--successes K] [--jobs N] [--config episode.yaml] [--perception vision|oracle] [--quiet 1]\n"
     "                                        the paper's protocol: trials per configuration until K successes (cap\n"
     "                                        N), episodes in parallel, resumable; summary.md/.csv per method\n"
-    "  perceive --scenario FILE --out DIR [--at S] [--width W] [--height H] [--config episode.yaml]\n"
+    "  perceive --scenario FILE --out DIR [--at S] [--width W] [--height H] [--config episode.yaml] [--execute 1]\n"
     "                                        the vision stack once on the frame at the handover pose (or --at):\n"
     "                                        masks, object cloud, grasps, per-stage ms, IoU against the renderer\n"
     "  config [--config episode.yaml]        every key of the run configuration (defaults, or with the file's\n"

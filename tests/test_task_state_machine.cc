@@ -47,7 +47,7 @@ struct Rig {
     for (int k = 0; k * robot.period() < seconds; ++k, ++tick) {
       robot.read(state);
       state.O_F_ext_hat_K.head<3>() = external_force;
-      if (tick % 67 == 0 && hand) fsm->onHand({state.time, true, *hand});
+      if (tick % 67 == 0 && hand) fsm->onHand({state.time, !lost, *hand});
       if (tick % 200 == 0) fsm->onGrasps(state.time, grasps);
       const MotionRequest m = fsm->update(state);
       ASSERT_EQ(robot.write(policy.update(state, m, {})), ReturnType::kOk) << robot.lastError();
@@ -66,6 +66,7 @@ struct Rig {
   RobotState state;
   long tick = 0;
   std::optional<Eigen::Vector3d> hand;
+  bool lost = false;  // the tracker reports the hand as not tracked
   std::vector<GraspCandidate> grasps;
   Eigen::Vector3d external_force = Eigen::Vector3d::Zero();
 };
@@ -148,6 +149,21 @@ TEST(TaskStateMachine, GoesBackToWaitWhenTheHandLeaves) {
   rig.run(5, [&] { return rig.fsm->state() == TaskState::kApproach; });
   ASSERT_EQ(rig.fsm->state(), TaskState::kApproach);
   rig.hand = Eigen::Vector3d(1.2, -0.2, 0.3);
+  rig.run(0.5, [&] { return rig.fsm->state() == TaskState::kWait; });
+  EXPECT_EQ(rig.fsm->state(), TaskState::kWait);
+}
+
+// A dropout (the arm hides the hand for a few frames) keeps the approach; a hand lost for longer than
+// hand_lost_s sends the robot back to Wait.
+TEST(TaskStateMachine, ABriefDropoutKeepsTheApproachALongOneWaits) {
+  Rig rig;
+  rig.hand = Eigen::Vector3d(0.6, 0.05, 0.22);
+  rig.grasps = {graspAt({0.55, 0.05, 0.30})};
+  rig.run(5, [&] { return rig.fsm->state() == TaskState::kApproach; });
+  ASSERT_EQ(rig.fsm->state(), TaskState::kApproach);
+  rig.lost = true;
+  rig.run(0.3, [&] { return rig.fsm->state() != TaskState::kApproach; });  // 4-5 lost frames
+  EXPECT_EQ(rig.fsm->state(), TaskState::kApproach);
   rig.run(0.5, [&] { return rig.fsm->state() == TaskState::kWait; });
   EXPECT_EQ(rig.fsm->state(), TaskState::kWait);
 }

@@ -81,9 +81,10 @@ bool TaskStateMachine::lineStalled(double t, double distance) {
 }
 
 void TaskStateMachine::onHand(const HandObservation& hand) {
-  if (hand.time <= hand_.time) return;
+  // A dropout changes nothing: the last tracked hand stands, for hand_lost_s.
+  if (hand.time <= hand_.time || !hand.tracked) return;
   hand_ = hand;
-  const bool inside = hand.tracked && (hand.p_base_hand.array() >= config_.workspace_min.array()).all() &&
+  const bool inside = (hand.p_base_hand.array() >= config_.workspace_min.array()).all() &&
                       (hand.p_base_hand.array() <= config_.workspace_max.array()).all();
   if (!inside) {
     recent_.clear();
