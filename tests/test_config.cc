@@ -90,7 +90,10 @@ TEST(Config, EveryErrorNamesTheFileTheKeyPathAndTheReason) {
                         Case{"selection: {w_prev: -1}", "selection.w_prev: value -1 outside"},
                         Case{"reactive: {max_speed: 9}", "reactive.max_speed: value 9 outside"},
                         Case{"mpc: {}", "run.yaml: mpc: unknown key"},
-                        Case{"costs: [1, 2]", "run.yaml: costs: expected a map of keys"}}) {
+                        Case{"costs: [1, 2]", "run.yaml: costs: expected a map of keys"},
+                        Case{"mppi: {particles: 64}\nmppi: {particles: 128}", "run.yaml: mppi (line 2): duplicated key"},
+                        Case{"mppi:\n  particles: 64\n  particles: 128\n", "run.yaml: mppi.particles (line 3): duplicated key"},
+                        Case{"costs: {stop: {weight: 1, weight: 2}}", "costs.stop.weight (line 1): duplicated key"}}) {
     const std::string error = errorOf(c.yaml);
     EXPECT_NE(error.find(c.says), std::string::npos) << c.yaml << "\n  said: " << error;
   }

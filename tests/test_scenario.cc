@@ -99,6 +99,9 @@ TEST(Scenario, MalformedFilesNameTheKeyAndTheReason) {
   EXPECT_EQ(errorOf("object: banana\nlocation: center\nwithdraw: {duration_s: 1}\n"), P("withdraw.at_s", "missing"));
   EXPECT_EQ(errorOf("object: banana\nlocation: center\nhand_rpy_deg: [0, 0]\n").first, "hand_rpy_deg");
   EXPECT_EQ(errorOf("object: banana\nlocation: [center\n").first, "line 3");
+  // A repeated key is refused, not read as its first value.
+  EXPECT_EQ(errorOf("object: banana\nlocation: center\nseed: 1\nseed: 2\n"), P("seed (line 4)", "duplicated key"));
+  EXPECT_EQ(errorOf("object: banana\nobject: mug\nlocation: center\n"), P("object (line 2)", "duplicated key"));
 }
 
 TEST(Scenario, MissingFileIsAnInputError) {

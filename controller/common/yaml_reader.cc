@@ -6,6 +6,33 @@
 #include "controller/common/input_error.h"
 
 namespace handover {
+namespace {
+
+// yaml-cpp keeps every pair of a map with a repeated key and answers lookups with the first, so a
+// duplicated key would silently lose its later values: refused, with the path and the line of the repeat.
+void refuseDuplicateKeys(const YAML::Node& node, const std::string& source, const std::string& prefix, int depth = 0) {
+  if (depth > 64) throw InputError(source, prefix.empty() ? "(top level)" : prefix, "nested deeper than 64 levels");
+  if (node.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& pair : node) {
+      const std::string key = pair.first.IsScalar() ? pair.first.Scalar() : "(a non-scalar key)";
+      const std::string path = prefix.empty() ? key : prefix + "." + key;
+      if (!seen.insert(key).second)
+        throw InputError(source, path + " (line " + std::to_string(pair.first.Mark().line + 1) + ")", "duplicated key");
+      refuseDuplicateKeys(pair.second, source, path, depth + 1);
+    }
+  } else if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i)
+      refuseDuplicateKeys(node[i], source, prefix + "[" + std::to_string(i) + "]", depth + 1);
+  }
+}
+
+YAML::Node checked(YAML::Node node, const std::string& source) {
+  refuseDuplicateKeys(node, source, "");
+  return node;
+}
+
+}  // namespace
 
 YamlReader::YamlReader(YAML::Node node, std::string source, std::string prefix)
     : node_(std::move(node)), source_(std::move(source)), prefix_(std::move(prefix)),
@@ -16,7 +43,7 @@ YamlReader::YamlReader(YAML::Node node, std::string source, std::string prefix)
 
 YamlReader YamlReader::fromFile(const std::string& path) {
   try {
-    return YamlReader(YAML::LoadFile(path), path, "");
+    return YamlReader(checked(YAML::LoadFile(path), path), path, "");
   } catch (const YAML::BadFile&) {
     throw InputError(path, "", "cannot open file");
   } catch (const YAML::Exception& e) {
@@ -26,7 +53,7 @@ YamlReader YamlReader::fromFile(const std::string& path) {
 
 YamlReader YamlReader::fromString(const std::string& text, const std::string& source) {
   try {
-    return YamlReader(YAML::Load(text), source, "");
+    return YamlReader(checked(YAML::Load(text), source), source, "");
   } catch (const YAML::Exception& e) {
     throw InputError(source, "line " + std::to_string(e.mark.line + 1), "malformed YAML: " + e.msg);
   }
