@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -7,6 +8,7 @@
 #include "controller/pipeline/methods.h"
 #include "benchmarks/harness/perception_suite.h"
 #include "benchmarks/harness/suite.h"
+#include "benchmarks/harness/write_file.h"
 #include "sim/mjcf/scene_builder.h"
 
 namespace handover::cli {
@@ -17,8 +19,16 @@ int runBench(int argc, char** argv) {
   o.suite = args.text("suite");
   suiteScenarios(o.suite, scenesDir());  // unknown suite: exit 2 before any work
   if (args.has("methods")) {
-    std::stringstream ss(args.text("methods"));
-    for (std::string m; std::getline(ss, m, ',');) o.methods.push_back(methodByName(m, "--methods").name);
+    // Each method once: a repeated name would run and count its episodes twice (two workers, one file).
+    const std::string list = args.text("methods");
+    std::stringstream ss(list);
+    for (std::string m; std::getline(ss, m, ',');) {
+      const std::string name = methodByName(m, "--methods").name;
+      if (std::find(o.methods.begin(), o.methods.end(), name) != o.methods.end())
+        throw UsageError("--methods '" + list + "': " + name + " named twice");
+      o.methods.push_back(name);
+    }
+    if (o.methods.empty()) throw UsageError("--methods '" + list + "': no method named (leave the option out for all five)");
   }
   o.max_trials = args.integer("trials", o.suite == "smoke" ? 1 : 5, 1, 1000);
   o.successes = args.integer("successes", std::min(3, o.max_trials), 1, o.max_trials);
@@ -28,6 +38,7 @@ int runBench(int argc, char** argv) {
   EpisodeConfig config;
   if (args.has("config")) config = loadEpisodeConfig(args.text("config"));
   if (args.has("perception")) config.perception = perceptionOption(args.text("perception"));
+  checkWritableDir(o.out);  // every input checked first; the folder before any episode, not after the first
   if (o.suite == "perception") {
     PerceptionSuiteOptions p;
     p.out = o.out;

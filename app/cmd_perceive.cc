@@ -7,6 +7,7 @@
 #include "app/commands.h"
 #include "app/frame_files.h"
 #include "benchmarks/harness/perceive.h"
+#include "benchmarks/harness/write_file.h"
 #include "controller/common/scenes_dir.h"
 #include "perception/io/image_io.h"
 
@@ -50,7 +51,7 @@ int runPerceive(int argc, char** argv) {
     }
     grasps.push_back(j);
   }
-  std::ofstream((out / "grasps.json").string()) << nlohmann::json{{"frame", "base"}, {"grasps", grasps}}.dump(2) << "\n";
+  writeWhole(out / "grasps.json", nlohmann::json{{"frame", "base"}, {"grasps", grasps}}.dump(2) + "\n");
   const nlohmann::json report = {
       {"scenario", scenario.name},
       {"time_s", r.frame.time},
@@ -66,7 +67,7 @@ int runPerceive(int argc, char** argv) {
       {"top_grasp_held", execute && !r.grasps.empty() ? nlohmann::json(r.held.front() == 1) : nlohmann::json(nullptr)},
       {"ms", {{"render_with_truth", r.render_ms}, {"body_tracking", r.tracking_ms}, {"segmentation", r.ms.segmentation},
               {"point_cloud", r.ms.cloud}, {"grasp_generation", r.ms.grasps}}}};
-  std::ofstream((out / "perception.json").string()) << report.dump(2) << "\n";
+  writeWhole(out / "perception.json", report.dump(2) + "\n");
   std::cout << report.dump() << "\n";
   return 0;
 }

@@ -4,6 +4,7 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "benchmarks/harness/write_file.h"
 #include "benchmarks/harness/episode_json.h"
 #include "controller/pipeline/methods.h"
 #include "sim/mjcf/scene_builder.h"
@@ -20,20 +21,15 @@ int runRun(int argc, char** argv) {
   if (args.has("config")) config = loadEpisodeConfig(args.text("config"));
   if (args.has("perception")) config.perception = perceptionOption(args.text("perception"));
   EpisodeOptions options;
+  // Output folders are checked before the episode is simulated, not after.
   if (args.has("record")) {
     options.record_path = args.text("record");
     const std::filesystem::path p(options.record_path);
-    if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+    checkWritableDir(p.has_parent_path() ? p.parent_path() : std::filesystem::path("."));
   }
+  if (args.has("out")) checkWritableDir(args.text("out"));
   const EpisodeResult result = runEpisode(scenario, method, static_cast<uint64_t>(seed), config, options);
-  if (args.has("out")) {
-    const std::filesystem::path dir = args.text("out");
-    std::filesystem::create_directories(dir);
-    // Written whole, then renamed: an interrupted run never leaves a partial episode.json.
-    const std::filesystem::path tmp = dir / "episode.json.tmp";
-    std::ofstream(tmp.string()) << toJson(result).dump(2) << "\n";
-    std::filesystem::rename(tmp, dir / "episode.json");
-  }
+  if (args.has("out")) writeWhole(std::filesystem::path(args.text("out")) / "episode.json", toJson(result).dump(2) + "\n");
   std::cout << summaryLine(result) << "\n";
   return result.success ? 0 : 1;
 }

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli_args.h"
+#include "benchmarks/harness/write_file.h"
 #include "perception/io/image_io.h"
 
 namespace handover::cli {
@@ -25,11 +26,7 @@ nlohmann::json cameraJson(const RgbdFrame& f, const std::vector<std::string>& na
 
 }  // namespace
 
-void makeOutputDir(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw UsageError("--out '" + dir.string() + "': cannot create directory: " + ec.message());
-}
+void makeOutputDir(const std::filesystem::path& dir) { checkWritableDir(dir); }
 
 std::vector<std::string> geomNames(const World& world) {
   std::vector<std::string> names;
@@ -46,7 +43,7 @@ void writeFrameFiles(const RgbdFrame& frame, const std::vector<std::string>& geo
   writeDepthPng(frame, (dir / "depth.png").string());
   writeSegmentationPng(frame, (dir / "segmentation.png").string());
   writeSegmentationIdsPng(frame, (dir / "segmentation_ids.png").string());
-  std::ofstream((dir / "camera.json").string()) << cameraJson(frame, geom_names).dump(2) << "\n";
+  writeWhole(dir / "camera.json", cameraJson(frame, geom_names).dump(2) + "\n");
 }
 
 }  // namespace handover::cli

@@ -5,6 +5,7 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "benchmarks/harness/write_file.h"
 #include "controller/common/input_error.h"
 
 namespace {
@@ -58,8 +59,11 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "handover " << command << ": " << e.what() << "\n";
     return 2;
+  } catch (const OutputError& e) {
+    std::cerr << "handover " << command << ": " << e.what() << "\n";
+    return 3;
   } catch (const std::exception& e) {
-    std::cerr << "handover " << command << ": error: " << e.what() << "\n";
-    return 1;
+    std::cerr << "handover " << command << ": internal error: " << e.what() << "\n";
+    return 3;
   }
 }

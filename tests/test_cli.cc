@@ -135,12 +135,27 @@ TEST(Cli, RunAndBenchRejectUnknownNamesWithCode2) {
                         Case{"run --scenario " + scenario + " --method mpc --seed -4", "--seed"},
                         Case{"bench --suite everything --out /tmp/handover_never_written", "unknown suite (known: location, rotation, household, smoke, perception)"},
                         Case{"bench --suite smoke --methods mpc,foo --out /tmp/handover_never_written", "--methods: foo: unknown method"},
+                        Case{"bench --suite smoke --methods mpc,yang2021,mpc --out /tmp/handover_never_written", "mpc named twice"},
+                        Case{"bench --suite smoke --methods '' --out /tmp/handover_never_written", "no method named"},
                         Case{"bench --suite smoke", "missing required option '--out'"}}) {
     const Result r = run(c.args);
     EXPECT_EQ(r.code, 2) << c.args << "\n" << r.out;
     EXPECT_NE(r.out.find(c.says), std::string::npos) << c.args << "\n" << r.out;
   }
   EXPECT_FALSE(std::filesystem::exists("/tmp/handover_never_written"));
+}
+
+// Results that cannot be written: exit 3 with the path and the reason, before any episode is simulated.
+TEST(Cli, AnUnwritableOutputFolderIsRefusedBeforeAnyWorkWithCode3) {
+  const std::string scenario = std::string(HANDOVER_TEST_SCENES_DIR) + "/scenarios/location_banana_center_end.yaml";
+  for (const std::string& args : std::vector<std::string>{"run --scenario " + scenario + " --method yang2021 --out /etc/hostname/episode",
+                                  "bench --suite smoke --methods yang2021 --out /etc/hostname/suite",
+                                  "render --out /etc/hostname/frames"}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.code, 3) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find("/etc/hostname/"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("success"), std::string::npos) << "simulated before failing: " << r.out;
+  }
 }
 
 TEST(Cli, RunWritesEpisodeJson) {

@@ -10,6 +10,7 @@
 
 #include "benchmarks/harness/episode_runner.h"
 #include "benchmarks/harness/perceive.h"
+#include "benchmarks/harness/progress_line.h"
 #include "benchmarks/harness/suite.h"
 #include "benchmarks/harness/write_file.h"
 #include "controller/common/scenes_dir.h"
@@ -166,6 +167,7 @@ PerceptionSuiteReport runPerceptionSuite(const PerceptionSuiteOptions& o, const 
     }
   }
   std::mutex mutex;
+  ProgressLine line;
   size_t next = 0;
   std::vector<std::exception_ptr> errors(std::max(1, o.jobs));
   auto worker = [&](int w) {
@@ -183,8 +185,10 @@ PerceptionSuiteReport runPerceptionSuite(const PerceptionSuiteOptions& o, const 
         std::lock_guard<std::mutex> lock(mutex);
         rows[i] = row;
         ++report.scenarios_run;
-        if (o.progress)
-          std::fprintf(stderr, "\r[perception] %d of %zu scenarios   ", report.scenarios_run + report.scenarios_reused, scenarios.size());
+        if (o.progress) {
+          const int n = report.scenarios_run + report.scenarios_reused;
+          line.update(static_cast<double>(n) / scenarios.size(), "[perception] " + std::to_string(n) + " of " + std::to_string(scenarios.size()) + " scenarios");
+        }
       }
     } catch (...) {
       errors[w] = std::current_exception();
@@ -195,7 +199,7 @@ PerceptionSuiteReport runPerceptionSuite(const PerceptionSuiteOptions& o, const 
   std::vector<std::thread> threads;
   for (int w = 0; w < std::max(1, o.jobs); ++w) threads.emplace_back(worker, w);
   for (std::thread& t : threads) t.join();
-  if (o.progress && report.scenarios_run) std::fprintf(stderr, "\n");
+  if (o.progress) line.finish();
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
   writeSummary(o, rows);

@@ -1,5 +1,7 @@
 #include "benchmarks/harness/suite.h"
 
+#include "benchmarks/harness/progress_line.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -14,6 +16,7 @@
 #include <thread>
 
 #include "benchmarks/harness/episode_json.h"
+#include "benchmarks/harness/progress_line.h"
 #include "benchmarks/harness/write_file.h"
 #include "controller/pipeline/methods.h"
 #include "controller/common/input_error.h"
@@ -185,6 +188,7 @@ SuiteReport runSuite(const SuiteOptions& options, const EpisodeConfig& config) {
   double busy_wall = 0;
   const auto start = Clock::now();
   auto finished = [&](const Config& c) { return c.successes() >= o.successes || static_cast<int>(c.results.size()) >= o.max_trials; };
+  ProgressLine line;
   auto progress = [&] {
     int remaining_configs = 0;
     double trials_left = 0;
@@ -198,9 +202,11 @@ SuiteReport runSuite(const SuiteOptions& options, const EpisodeConfig& config) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     const double per_episode = done_episodes ? busy_wall / done_episodes : 0;
     const double eta = per_episode * trials_left / std::max(1, o.jobs);
-    std::fprintf(stderr, "\r[%s] %d episodes run (%d ok, %d failed), %d configurations left, elapsed %s, ~%s left   ",
-                 o.suite.c_str(), done_episodes, ok, failed, remaining_configs, minutes(elapsed).c_str(),
-                 done_episodes ? minutes(eta).c_str() : "?");
+    char text[256];
+    std::snprintf(text, sizeof text, "[%s] %d episodes run (%d ok, %d failed), %d configurations left, elapsed %s, ~%s left",
+                  o.suite.c_str(), done_episodes, ok, failed, remaining_configs, minutes(elapsed).c_str(),
+                  done_episodes ? minutes(eta).c_str() : "?");
+    line.update(done_episodes / std::max(1.0, done_episodes + trials_left), text);
   };
 
   auto worker = [&] {
@@ -244,7 +250,7 @@ SuiteReport runSuite(const SuiteOptions& options, const EpisodeConfig& config) {
       }
     });
   for (std::thread& t : threads) t.join();
-  if (o.progress && report.episodes_run) std::fprintf(stderr, "\n");
+  if (o.progress) line.finish();
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
   writeSummaries(o, configs);

@@ -1,11 +1,22 @@
 #pragma once
-// Writes a file whole: to a temporary file in the same folder, then renamed over the target, so that a
-// reader (or a resumed run) never sees half a file. Creates the folder. Throws std::runtime_error.
+// Writes a file whole: to a temporary file in the same folder, every write and the close checked,
+// synced, then renamed over the target, so that a reader (or a resumed run) never sees half a file and
+// a failed write leaves the previous file as it was. Creates the folder. Throws OutputError naming the
+// path and the reason; the temporary file is removed.
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 namespace handover {
 
+// A result that could not be written (the program exits with code 3).
+struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 void writeWhole(const std::filesystem::path& path, const std::string& text);
+
+// Creates `dir` if needed and checks that a file can be written in it (before any simulation starts).
+void checkWritableDir(const std::filesystem::path& dir);
 
 }  // namespace handover
