@@ -14,6 +14,9 @@ struct GraspCandidate {
   double width = 0;   // m of object between the pads, where the source knows it
 };
 
+// How grasp poses are compared: metres plus this many metres per radian (3 cm per 40 degrees).
+constexpr double kGraspRotationWeight = 0.043;
+
 // The pose `distance` back from the grasp along its approach axis (the paper's standoff: 0.15 m).
 inline Pose standoffPose(const Pose& T_base_grasp, double distance) {
   Pose T = T_base_grasp;

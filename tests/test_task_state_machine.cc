@@ -168,6 +168,19 @@ TEST(TaskStateMachine, ABriefDropoutKeepsTheApproachALongOneWaits) {
   EXPECT_EQ(rig.fsm->state(), TaskState::kWait);
 }
 
+// The selected grasp seen again: within the noise it is averaged with its estimate; carried farther by
+// the hand, it is taken as seen, so the estimate does not trail a moving object.
+TEST(TaskStateMachine, TheSelectedGraspIsSmoothedWithinTheNoiseAndFollowedBeyondIt) {
+  Rig rig;
+  rig.robot.read(rig.state);
+  rig.fsm->onGrasps(0.0, {graspAt({0.55, 0.0, 0.30})});
+  rig.fsm->onGrasps(0.2, {graspAt({0.55, 0.004, 0.30})});  // 4 mm: noise
+  ASSERT_TRUE(rig.fsm->target());
+  EXPECT_NEAR(rig.fsm->target()->T_base_grasp.translation().y(), 0.3 * 0.004, 1e-9);
+  rig.fsm->onGrasps(0.4, {graspAt({0.50, 0.03, 0.30})});  // 6 cm: the hand moved it
+  EXPECT_NEAR((rig.fsm->target()->T_base_grasp.translation() - Eigen::Vector3d(0.50, 0.03, 0.30)).norm(), 0, 1e-9);
+}
+
 TEST(TaskStateMachine, GivesUpOnAGraspItCannotApproachAndTakesAnother) {
   Rig rig;
   rig.hand = Eigen::Vector3d(0.6, 0.05, 0.22);

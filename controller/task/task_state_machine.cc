@@ -45,6 +45,7 @@ void fields(ConfigFields& f, TaskConfig& c) {
   f.field("avoid_grasp_s", c.avoid_grasp_s, 0, 60);
   f.field("missed_width", c.missed_width, 0, 0.08);
   f.field("grasp_smoothing", c.grasp_smoothing, 0, 0.99);
+  f.field("grasp_smoothing_gate", c.grasp_smoothing_gate, 0, 1);
   f.field("max_goal_set", c.max_goal_set, 1, 64);
   f.field("goal_set_separation", c.goal_set_separation, 0, 1);
   f.field("place_position", c.place_position, -2, 2);
@@ -124,8 +125,10 @@ void TaskStateMachine::onGrasps(double t, const std::vector<GraspCandidate>& all
   } else {
     const std::optional<GraspCandidate> previous = target_;
     target_ = selector_.select(grasps);
-    // Temporal consistency: the same grasp seen again is a new noisy estimate of one pose; filter it.
-    if (target_ && previous && previous->id == target_->id) {
+    // Temporal consistency: the same grasp seen again is a new noisy estimate of one pose; filter it,
+    // unless it has moved beyond the noise (averaging would leave the estimate behind a moving object).
+    if (target_ && previous && previous->id == target_->id &&
+        poseDistance(previous->T_base_grasp, target_->T_base_grasp, kGraspRotationWeight) <= config_.grasp_smoothing_gate) {
       const double a = config_.grasp_smoothing;
       Pose& T = target_->T_base_grasp;
       T.translation() = a * previous->T_base_grasp.translation() + (1 - a) * T.translation();

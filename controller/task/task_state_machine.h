@@ -51,6 +51,8 @@ struct TaskConfig {
                                     // going in, close there; coming back, done if 5 cm clear of the grasp
   double missed_width = 0.004;      // m
   double grasp_smoothing = 0.7;     // weight of the previous estimate when the selected grasp is seen again
+  double grasp_smoothing_gate = 0.02;  // m (plus 0.043 m per rad): a grasp seen farther than this from its
+                                       // estimate has moved (the hand carries it): taken as seen, not averaged
   bool goal_set = false;            // approach all standoffs at once (mpc-goalset)
   int max_goal_set = 8;
   // Goal-set grasps closer than this (m) to a better one are dropped: MPPI's weighted mean of particles

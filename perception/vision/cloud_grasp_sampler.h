@@ -61,7 +61,6 @@ struct CloudGrasp {
 
 // Whether two parallel-jaw grasps are one: pose distance (m, plus kGraspRotationWeight m per rad) under
 // `within`, either of a's flips.
-constexpr double kGraspRotationWeight = 0.043;  // 3 cm per 40 degrees
 bool sameGrasp(const Pose& a, const Pose& b, double within);
 
 class CloudGraspSampler {

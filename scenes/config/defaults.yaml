@@ -148,6 +148,7 @@ task:
   avoid_grasp_s: 5                 # ... which is passed over this long
   missed_width: 0.004              # m: fingers closer than this after closing mean a missed grasp
   grasp_smoothing: 0.7             # weight of the previous estimate of the selected grasp
+  grasp_smoothing_gate: 0.02       # m (+0.043 per rad) beyond which the grasp has moved: taken as seen
   max_goal_set: 8
   goal_set_separation: 0.06        # m between goal-set grasps
   place_position: [0.3, -0.45, 0.3]   # TCP pointing down, base frame, m
