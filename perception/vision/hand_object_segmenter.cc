@@ -115,12 +115,14 @@ void HandObjectSegmenter::segment(const RgbdFrame& frame, const HandObservation&
       const float z = frame.depth[i];
       if (!(z > 0) || z > z_max) continue;
       const Eigen::Vector3d p = frame.T_base_camera * deprojectPixel(K, u, v, z);
-      // The robot, in front of the region too: what it hides is unknown to the grasps.
+      const bool in_front = z < z_min;  // nearer than the region: only the robot matters there
+      if (!in_front && (p.z() < c.table_height + c.table_clearance || !inHandRegion(c.region, hand, p))) continue;
+      // The robot, in the region or in front of it: what it hides is unknown to the grasps.
       if ((p - robot.boundCentre()).norm() < robot_reach && robot.distance(p, c.robot_margin) < c.robot_margin) {
         out.robot_depth[i] = z;
         continue;
       }
-      if (z < z_min || p.z() < c.table_height + c.table_clearance || !inHandRegion(c.region, hand, p)) continue;
+      if (in_front) continue;
       points_[i] = p.cast<float>();
       const uint8_t* rgb = &frame.rgb[3 * static_cast<size_t>(i)];
       labels_[i] = isSkin(c, rgb[0], rgb[1], rgb[2]) ? kHand : kObject;
