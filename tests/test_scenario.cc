@@ -102,6 +102,8 @@ TEST(Scenario, MalformedFilesNameTheKeyAndTheReason) {
   // A repeated key is refused, not read as its first value.
   EXPECT_EQ(errorOf("object: banana\nlocation: center\nseed: 1\nseed: 2\n"), P("seed (line 4)", "duplicated key"));
   EXPECT_EQ(errorOf("object: banana\nobject: mug\nlocation: center\n"), P("object (line 2)", "duplicated key"));
+  EXPECT_EQ(errorOf("object: banana\nlocation: center\nrest_position: [1.0, 0.1, 0.0]\n"),
+            P("rest_position", "the hand must be above the table top"));
 }
 
 TEST(Scenario, MissingFileIsAnInputError) {
@@ -166,6 +168,22 @@ TEST(ObjectSpec, MalformedObjectFilesAreRejected) {
     EXPECT_EQ(e.key(), "mass");
   }
   EXPECT_THROW(loadObjectSpec(dir, "nothing"), InputError);
+}
+
+// Scripted times after the episode's limit would be scored as the robot's timeout: refused.
+TEST(Scenario, ScriptedTimesMustComeBeforeTheEpisodesLimit) {
+  const auto key = [](const std::string& yaml) {
+    try {
+      text("object: banana\nlocation: center\n" + yaml).checkTimesWithin(25);
+    } catch (const InputError& e) {
+      return e.key();
+    }
+    return std::string();
+  };
+  EXPECT_EQ(key("approach: {start_s: 30, duration_s: 1}\n"), "approach");
+  EXPECT_EQ(key("withdraw: {at_s: 26}\n"), "withdraw.at_s");
+  EXPECT_EQ(key("let_go_at_s: 40\n"), "let_go_at_s");
+  EXPECT_EQ(key("approach: {start_s: 2, duration_s: 1}\nwithdraw: {at_s: 9}\n"), "");
 }
 
 // Published and documented sizes: what the gripper (80 mm stroke) can take and what the scale says.

@@ -76,6 +76,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
                          const EpisodeConfig& config, const EpisodeOptions& options) {
   const auto wall_start = Clock::now();
   const Method& method = methodByName(method_name);
+  scenario.checkTimesWithin(config.time_limit_s);
   const std::string scenes = scenesDir();
 
   SceneConfig scene;
@@ -149,7 +150,10 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
     robot.read(state);
     const double t = state.time;
     perception->tick(k, state, pipeline);
-    if (pipeline.update(state) != ReturnType::kOk) ++result.rejected_commands;
+    if (pipeline.update(state) != ReturnType::kOk) {
+      if (trace && result.rejected_commands < 20) std::fprintf(stderr, "%6.3f refused: %s\n", t, robot.lastError().c_str());
+      ++result.rejected_commands;
+    }
     {
       ScopedTimer timer(ms_physics);
       world.step();

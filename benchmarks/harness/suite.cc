@@ -162,7 +162,10 @@ SuiteReport runSuite(const SuiteOptions& options, const EpisodeConfig& config) {
   const std::string scenes = scenesDir();
   std::vector<Scenario> scenarios;
   std::vector<Config> configs;
-  for (const std::string& path : suiteScenarios(o.suite, scenes)) scenarios.push_back(loadScenario(path, scenes));
+  for (const std::string& path : suiteScenarios(o.suite, scenes)) {
+    scenarios.push_back(loadScenario(path, scenes));
+    scenarios.back().checkTimesWithin(config.time_limit_s);  // every scenario checked before any episode
+  }
   for (const Scenario& s : scenarios)
     for (const std::string& m : o.methods) configs.push_back({s.source, s.name, m, {}});
 

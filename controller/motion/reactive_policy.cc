@@ -54,7 +54,7 @@ Vec7 ReactivePolicy::linkRepulsion(const Vec7& q, const SphereObstacle& hand) co
   return dq;
 }
 
-void ReactivePolicy::reset(const RobotState& state) { integrator_.reset(state.q_d, state.dq_d); }
+void ReactivePolicy::reset(const RobotState& state) { integrator_.reset(state.q_d, state.dq_d, state.ddq_d); }
 
 Vec7 ReactivePolicy::towardPose(const Vec7& q, const Pose& goal, double speed_cap, const MotionObstacles* obstacles) const {
   const ReactiveConfig& c = config_;

@@ -13,7 +13,7 @@ MpcController::MpcController(Mppi& mppi, const JointLimits& limits, double robot
 }
 
 void MpcController::reset(const RobotState& s) {
-  integrator_.reset(s.q_d, s.dq_d);
+  integrator_.reset(s.q_d, s.dq_d, s.ddq_d);
   mppi_.reset();
   period_in_step_ = 0;
 }

@@ -12,10 +12,10 @@ AccelerationIntegrator::AccelerationIntegrator(const JointLimits& limits, double
     throw std::invalid_argument("AccelerationIntegrator: period > 0 and margin in (0, 1] required");
 }
 
-void AccelerationIntegrator::reset(const Vec7& q, const Vec7& dq) {
+void AccelerationIntegrator::reset(const Vec7& q, const Vec7& dq, const Vec7& ddq) {
   q_ = q;
   dq_ = dq;
-  ddq_.setZero();
+  ddq_ = ddq;
 }
 
 const Vec7& AccelerationIntegrator::step(const Vec7& target) {

@@ -10,7 +10,9 @@ class AccelerationIntegrator {
  public:
   AccelerationIntegrator(const JointLimits& limits, double period, double margin = 0.9);
 
-  void reset(const Vec7& q, const Vec7& dq);
+  // From the robot's last commanded state. `ddq`, the acceleration those commands implied, is where the
+  // jerk limit starts from: taking over from another controller mid-motion must not jump it.
+  void reset(const Vec7& q, const Vec7& dq, const Vec7& ddq = Vec7::Zero());
   // One period toward `target_acceleration`; returns the next velocity command.
   const Vec7& step(const Vec7& target_acceleration);
 

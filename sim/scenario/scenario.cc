@@ -77,6 +77,7 @@ Scenario readScenario(const YamlReader& r, const std::string& scenes_dir) {
   if (s.body.rest_at_handover_height) s.rest_position.z() = s.hand_position.z();
   r.read("rest_position", s.rest_position);
   if ((s.rest_position - s.body.shoulder).norm() > s.body.reach) r.fail("rest_position", "out of the human's reach");
+  if (s.rest_position.z() < s.body.min_palm_height) r.fail("rest_position", "the hand must be above the table top");
 
   if (r.has("approach")) {
     const YamlReader a = r.child("approach");
@@ -122,6 +123,13 @@ Scenario readScenario(const YamlReader& r, const std::string& scenes_dir) {
 }
 
 }  // namespace
+
+void Scenario::checkTimesWithin(double limit) const {
+  const std::string why = "at or after the episode's time limit (" + std::to_string(limit).substr(0, 5) + " s)";
+  if (approach_start_s + approach_duration_s >= limit) throw InputError(source, "approach", "the handover pose is reached " + why);
+  if (withdraw_at_s && *withdraw_at_s >= limit) throw InputError(source, "withdraw.at_s", why);
+  if (let_go_at_s && *let_go_at_s >= limit) throw InputError(source, "let_go_at_s", why);
+}
 
 Pose Scenario::T_world_palm() const {
   Pose T = Pose::Identity();

@@ -47,6 +47,9 @@ struct Scenario {
 
   const HoldingWay& holdingWay() const { return *object.findHolding(holding); }
   Pose T_world_palm() const;    // at the handover pose
+  // Throws InputError (this file, the key) for a scripted time at or after `time_limit_s`: the episode
+  // would end before it, and the robot be scored for the scenario's mistake.
+  void checkTimesWithin(double time_limit_s) const;
   Pose T_world_object() const;  // at the handover pose
 };
 
