@@ -78,6 +78,23 @@ TEST_P(EveryMethod, ApproachesThePresentedGraspsStandoffThroughTheRobotInterface
   EXPECT_GT(compute.at("grasp_selection").size(), 1u);
 }
 
+// A refused command (here one injected into the robot interface mid-approach) costs one period: the
+// policy resumes from where the robot holds still, instead of commanding on from the refused motion.
+TEST_P(EveryMethod, AfterARefusedCommandThePolicyResumesFromRest) {
+  Rig rig(GetParam());
+  rig.grasps = {topGrasp({0.55, 0.0, 0.30}, 1)};
+  rig.run(8.0, [&] { return rig.pipeline->task().state() == TaskState::kApproach && rig.robot.period() * rig.tick > 1.0; });
+  rig.run(0.3, [] { return false; });  // moving toward the standoff
+  RobotState state;
+  rig.robot.read(state);
+  ASSERT_GT(state.dq_d.norm(), 0.01) << "not moving";
+  JointVelocities bad;
+  bad.dq = state.dq_d + Vec7::Constant(1.0);  // an acceleration of 1000 rad/s^2
+  ASSERT_NE(rig.robot.write(bad), ReturnType::kOk);
+  rig.run(2.0, [] { return false; });
+  EXPECT_EQ(rig.refused, 0) << GetParam();
+}
+
 TEST_P(EveryMethod, ReachabilityFiltersGraspsOnlyForTheRMethods) {
   // The only grasp is 1.5 m away: the -R methods cannot select it and keep waiting; the others go.
   Rig rig(GetParam());

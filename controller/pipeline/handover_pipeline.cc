@@ -71,8 +71,10 @@ void HandoverPipeline::onGrasps(double t, const std::vector<GraspCandidate>& gra
 }
 
 ReturnType HandoverPipeline::update(const RobotState& state) {
-  if (!started_) {
-    policy_->reset(state);  // from the robot's commanded state
+  // From the robot's commanded state: at the start, and after a refused command, when the robot holds
+  // still at its last accepted setpoint (planning on from the refused motion would be refused again).
+  if (!started_ || state.command_rejected) {
+    policy_->reset(state);
     started_ = true;
   }
   {
