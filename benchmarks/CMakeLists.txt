@@ -6,15 +6,14 @@ target_include_directories(handover_harness PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(handover_harness PUBLIC handover_oracle handover_sensors handover_vision handover_sim handover_pipeline handover_frame_io
   nlohmann_json::nlohmann_json)
 
-# Micro-benchmarks (Google Benchmark), built to build/bin/.
-foreach(name bench_kinematics bench_physics bench_render bench_mpc)
-  add_executable(${name} micro/${name}.cc)
-  target_link_libraries(${name} PRIVATE handover_sim handover_mpc handover_motion benchmark::benchmark
-    benchmark::benchmark_main)
-endforeach()
-
 # The yardstick (BM_RobotScenePhysicsStep) and the report of every benchmark in its units.
 add_library(handover_yardstick micro/yardstick.cc)
 target_link_libraries(handover_yardstick PUBLIC handover_sim benchmark::benchmark)
+
+# Micro-benchmarks (Google Benchmark), built to build/bin/; each runs the yardstick and reports ratios.
+foreach(name bench_kinematics bench_physics bench_render bench_mpc)
+  add_executable(${name} micro/${name}.cc)
+  target_link_libraries(${name} PRIVATE handover_sim handover_mpc handover_motion handover_yardstick)
+endforeach()
 add_executable(bench_perception micro/bench_perception.cc)
 target_link_libraries(bench_perception PRIVATE handover_harness handover_yardstick)

@@ -1,6 +1,8 @@
 // FK plus TCP Jacobian per call, from the URDF chain.
 #include <benchmark/benchmark.h>
 
+#include "benchmarks/micro/yardstick.h"
+
 #include <random>
 
 #include "controller/kinematics/kinematic_chain.h"
@@ -46,3 +48,5 @@ BENCHMARK(BM_ForwardAllFrames);
 
 }  // namespace
 }  // namespace handover
+
+int main(int argc, char** argv) { return handover::runBenchmarksWithRatios(argc, argv); }

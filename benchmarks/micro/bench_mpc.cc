@@ -2,6 +2,8 @@
 // and on two threads (wall time); the kinematics of one rollout step; each cost term on its own.
 #include <benchmark/benchmark.h>
 
+#include "benchmarks/micro/yardstick.h"
+
 #include "controller/mpc/cost_factory.h"
 #include "controller/mpc/mppi.h"
 #include "controller/robot/panda_constants.h"
@@ -124,3 +126,5 @@ BENCHMARK(BM_CostTerm)->DenseRange(0, 10);
 
 }  // namespace
 }  // namespace handover
+
+int main(int argc, char** argv) { return handover::runBenchmarksWithRatios(argc, argv); }

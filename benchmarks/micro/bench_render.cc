@@ -2,6 +2,8 @@
 // 1280x720: a frame costs a fixed part (scene update, geometry) and a part per pixel.
 #include <benchmark/benchmark.h>
 
+#include "benchmarks/micro/yardstick.h"
+
 #include "sim/mujoco/rgbd_camera.h"
 #include "sim/mjcf/scene_builder.h"
 #include "sim/mujoco/sim_robot.h"
@@ -31,3 +33,5 @@ BENCHMARK(BM_RgbdFrame)->Args({320, 180, 0})->Args({160, 90, 0})->Args({640, 360
 
 }  // namespace
 }  // namespace handover
+
+int main(int argc, char** argv) { return handover::runBenchmarksWithRatios(argc, argv); }
