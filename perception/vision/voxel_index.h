@@ -44,8 +44,7 @@ class VoxelIndex {
     for (const Cell& c : cells_) {
       members.assign(order_.begin() + c.begin, order_.begin() + c.end);
       around.clear();
-      const int cx = static_cast<int>((c.key >> 42) & 0x1FFFFF) - (1 << 20), cy = static_cast<int>((c.key >> 21) & 0x1FFFFF) - (1 << 20),
-                cz = static_cast<int>(c.key & 0x1FFFFF) - (1 << 20);
+      const int cx = keyCoord(c.key, 42), cy = keyCoord(c.key, 21), cz = keyCoord(c.key, 0);
       for (int dx = -1; dx <= 1; ++dx)
         for (int dy = -1; dy <= 1; ++dy)
           for (int dz = -1; dz <= 1; ++dz) {
@@ -66,6 +65,8 @@ class VoxelIndex {
     auto u = [](int v) { return static_cast<std::uint64_t>(static_cast<std::uint32_t>(v + (1 << 20))) & 0x1FFFFF; };
     return (u(x) << 42) | (u(y) << 21) | u(z);
   }
+  // One cell coordinate back from a key (shift 42: x, 21: y, 0: z).
+  static int keyCoord(std::uint64_t key, int shift) { return static_cast<int>((key >> shift) & 0x1FFFFF) - (1 << 20); }
   bool cellRange(std::uint64_t k, size_t& begin, size_t& end) const;
   static size_t slot(std::uint64_t k, size_t mask) { return static_cast<size_t>((k * 0x9E3779B97F4A7C15ull) >> 20) & mask; }
 
