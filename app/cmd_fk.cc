@@ -1,4 +1,5 @@
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "app/cli_args.h"
@@ -15,11 +16,7 @@ nlohmann::json poseJson(const Pose& T) {
   return {{"pos", {p.x(), p.y(), p.z()}}, {"quat", {q.w(), q.x(), q.y(), q.z()}}};
 }
 
-}  // namespace
-
-int runFk(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"q"});
-  const std::vector<double> values = args.numbers("q", kDof);
+int printPoses(const std::vector<double>& values) {
   const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenesDir()));
   Vec7 q;
   for (int i = 0; i < kDof; ++i) {
@@ -37,6 +34,15 @@ int runFk(int argc, char** argv) {
   out["tcp"] = poseJson(frames[chain.frameIndex("panda_hand_tcp")]);
   std::cout << out.dump() << "\n";
   return 0;
+}
+
+}  // namespace
+
+Command addFk(CLI::App& app) {
+  auto text = std::make_shared<std::string>();
+  CLI::App* c = app.add_subcommand("fk", "Poses of the flange, hand and TCP in the base frame for a joint vector (JSON).");
+  c->add_option("--q", *text, "seven joint angles, rad, comma-separated: q1,...,q7")->required();
+  return [text] { return printPoses(parseNumbers("--q", *text, kDof)); };
 }
 
 }  // namespace handover::cli

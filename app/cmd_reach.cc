@@ -5,6 +5,7 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "controller/common/write_file.h"
 #include "benchmarks/harness/episode_config.h"
 #include "perception/io/video_writer.h"
 #include "controller/mpc/mpc_controller.h"
@@ -32,15 +33,18 @@ Pose parseTarget(const std::vector<double>& v) {
   return T;
 }
 
-}  // namespace
 
-int runReach(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"target", "record", "timeout", "config"});
-  const Pose target = parseTarget(args.numbers("target", 7));
-  const double timeout = args.integer("timeout", 10, 1, 600);
+struct ReachOptions {
+  std::string target, record, config;
+  double timeout = 10;
+};
+
+int reach(const ReachOptions& o) {
+  const Pose target = parseTarget(parseNumbers("--target", o.target, 7));
+  const double timeout = o.timeout;
 
   // The run configuration's MPC sections (mppi, costs, proposal); the others are read and checked too.
-  const PipelineConfig config = args.has("config") ? loadEpisodeConfig(args.text("config")).pipeline : PipelineConfig{};
+  const PipelineConfig config = o.config.empty() ? PipelineConfig{} : loadEpisodeConfig(o.config).pipeline;
 
   SceneConfig scene;
   scene.camera.width = 640;
@@ -59,9 +63,9 @@ int runReach(int argc, char** argv) {
   std::unique_ptr<VideoWriter> video;
   RgbdFrame frame;
   constexpr double kFps = 30;
-  if (args.has("record")) {
-    const std::filesystem::path path = args.text("record");
-    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  if (!o.record.empty()) {
+    const std::filesystem::path path = o.record;
+    checkWritableDir(path.has_parent_path() ? path.parent_path() : std::filesystem::path("."));
     RenderOptions options;
     options.segmentation = false;
     camera = std::make_unique<RgbdCamera>(*world, scene.camera.name, scene.camera.width, scene.camera.height, options);
@@ -90,10 +94,24 @@ int runReach(int argc, char** argv) {
       throw std::runtime_error("the robot refused a command: " + robot.lastError());
     world->step();
   }
+  if (video) video->finish();
   std::printf("{\"reached\": %s, \"time_s\": %.3f, \"position_error_m\": %.4f, \"angle_error_deg\": %.2f, \"mpc_iterations\": %d}\n",
               reached_at >= 0 ? "true" : "false", reached_at >= 0 ? reached_at : s.time, pos_err, rot_err * 180 / M_PI,
               controller.iterations());
   return reached_at >= 0 ? 0 : 1;
+}
+
+}  // namespace
+
+Command addReach(CLI::App& app) {
+  auto o = std::make_shared<ReachOptions>();
+  CLI::App* c = app.add_subcommand("reach", "The MPC drives the simulated Panda from home to a TCP pose (JSON result). "
+                                            "Exit 1 if not reached before the timeout.");
+  c->add_option("--target", o->target, "TCP pose in the base frame: x,y,z,qw,qx,qy,qz (m, unit quaternion)")->required();
+  c->add_option("--record", o->record, "MP4 video from the robot's camera");
+  c->add_option("--timeout", o->timeout, "s")->capture_default_str()->check(kFinite & CLI::Range(0.1, 600.0));
+  c->add_option("--config", o->config, "run configuration (YAML): its mppi, costs and proposal sections");
+  return [o] { return reach(*o); };
 }
 
 }  // namespace handover::cli

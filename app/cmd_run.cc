@@ -1,37 +1,55 @@
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <memory>
 
 #include "app/cli_args.h"
 #include "app/commands.h"
-#include "benchmarks/harness/write_file.h"
 #include "benchmarks/harness/episode_json.h"
+#include "controller/common/write_file.h"
 #include "controller/pipeline/methods.h"
 #include "sim/mjcf/scene_builder.h"
 
 namespace handover::cli {
 
-int runRun(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"scenario", "method", "seed", "out", "record", "config", "perception"});
-  const Scenario scenario = loadScenario(args.text("scenario"), scenesDir());
-  const std::string method = args.text("method");
-  methodByName(method);  // fail before any work
-  const int seed = args.integer("seed", 1, 0, 1 << 30);
-  EpisodeConfig config;
-  if (args.has("config")) config = loadEpisodeConfig(args.text("config"));
-  if (args.has("perception")) config.perception = perceptionOption(args.text("perception"));
-  EpisodeOptions options;
-  // Output folders are checked before the episode is simulated, not after.
-  if (args.has("record")) {
-    options.record_path = args.text("record");
-    const std::filesystem::path p(options.record_path);
-    checkWritableDir(p.has_parent_path() ? p.parent_path() : std::filesystem::path("."));
-  }
-  if (args.has("out")) checkWritableDir(args.text("out"));
-  const EpisodeResult result = runEpisode(scenario, method, static_cast<uint64_t>(seed), config, options);
-  if (args.has("out")) writeWhole(std::filesystem::path(args.text("out")) / "episode.json", toJson(result).dump(2) + "\n");
-  std::cout << summaryLine(result) << "\n";
-  return result.success ? 0 : 1;
+namespace {
+struct RunOptions {
+  std::string scenario, method, out, record, config, perception;
+  int seed = 1;
+};
+}  // namespace
+
+Command addRun(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* c = app.add_subcommand("run", "One handover episode; prints a summary line, writes OUT/episode.json with "
+                                          "--out. Exit 1 if the handover failed.");
+  c->add_option("--scenario", o->scenario, "scenario file (scenes/scenarios/*.yaml)")->required();
+  c->add_option("--method", o->method, "mpc, mpc-r, mpc-goalset, yang2021 or yang2021-r")->required();
+  c->add_option("--seed", o->seed, "episode seed")->capture_default_str()->check(CLI::Range(0, 1 << 30));
+  c->add_option("--out", o->out, "folder for episode.json");
+  c->add_option("--record", o->record, "MP4 video of the episode from the viewer camera");
+  c->add_option("--config", o->config, "run configuration (YAML; `handover config` lists every key)");
+  c->add_option("--perception", o->perception, "vision (the rendered camera) or oracle (simulator truth); default: "
+                                               "the configuration's")
+      ->check(CLI::IsMember({"vision", "oracle"}));
+  return [o] {
+    const Scenario scenario = loadScenario(o->scenario, scenesDir());
+    methodByName(o->method);  // fail before any work
+    EpisodeConfig config;
+    if (!o->config.empty()) config = loadEpisodeConfig(o->config);
+    if (!o->perception.empty()) config.perception = o->perception;
+    EpisodeOptions options;
+    // Output folders are checked before the episode is simulated, not after.
+    if (!o->record.empty()) {
+      options.record_path = o->record;
+      const std::filesystem::path p(options.record_path);
+      checkWritableDir(p.has_parent_path() ? p.parent_path() : std::filesystem::path("."));
+    }
+    if (!o->out.empty()) checkWritableDir(o->out);
+    const EpisodeResult result = runEpisode(scenario, o->method, static_cast<uint64_t>(o->seed), config, options);
+    if (!o->out.empty()) writeWhole(std::filesystem::path(o->out) / "episode.json", toJson(result).dump(2) + "\n");
+    std::cout << summaryLine(result) << "\n";
+    return result.success ? 0 : 1;
+  };
 }
 
 }  // namespace handover::cli

@@ -1,15 +1,21 @@
 #pragma once
-// Sub-commands of `handover`. Each returns the process exit code; UsageError and InputError are
-// turned into a message and exit code 2 by main().
+// Sub-commands of `handover`. Each adds itself and its options (with their defaults, shown by --help) to
+// the program's CLI::App and returns what runs it once the command line is parsed; that returns the
+// process exit code. UsageError and InputError become a message and exit code 2 in main().
+#include <CLI/CLI.hpp>
+
+#include <functional>
 
 namespace handover::cli {
 
-int runFk(int argc, char** argv);      // handover fk --q q1,...,q7
-int runRender(int argc, char** argv);  // handover render --out DIR [--scenario FILE] [--width W --height H]
-int runReach(int argc, char** argv);   // handover reach --target x,y,z,qw,qx,qy,qz [--record FILE.mp4]
-int runRun(int argc, char** argv);     // handover run --scenario FILE --method NAME [--seed N] [--out DIR]
-int runBench(int argc, char** argv);   // handover bench --suite NAME --out DIR [--methods a,b] [--jobs N]
-int runConfig(int argc, char** argv);
-int runPerceive(int argc, char** argv);  // handover perceive --scenario FILE --out DIR [--at S] [--width W --height H]  // handover config [--config FILE]
+using Command = std::function<int()>;
+
+Command addFk(CLI::App& app);        // poses of the Panda's frames for a joint vector
+Command addRender(CLI::App& app);    // one RGBD frame to PNG files
+Command addReach(CLI::App& app);     // MPC drives the Panda to a TCP pose
+Command addRun(CLI::App& app);       // one handover episode
+Command addBench(CLI::App& app);     // a benchmark suite
+Command addPerceive(CLI::App& app);  // the vision stack on one frame
+Command addConfig(CLI::App& app);    // every configuration key as YAML
 
 }  // namespace handover::cli

@@ -1,10 +1,9 @@
 #include "app/frame_files.h"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "app/cli_args.h"
-#include "benchmarks/harness/write_file.h"
+#include "controller/common/write_file.h"
 #include "perception/io/image_io.h"
 
 namespace handover::cli {
@@ -38,12 +37,12 @@ std::vector<std::string> geomNames(const World& world) {
   return names;
 }
 
-void writeFrameFiles(const RgbdFrame& frame, const std::vector<std::string>& geom_names, const std::filesystem::path& dir) {
-  writeColorPng(frame, (dir / "color.png").string());
-  writeDepthPng(frame, (dir / "depth.png").string());
-  writeSegmentationPng(frame, (dir / "segmentation.png").string());
-  writeSegmentationIdsPng(frame, (dir / "segmentation_ids.png").string());
-  writeWhole(dir / "camera.json", cameraJson(frame, geom_names).dump(2) + "\n");
+FileSet frameFiles(const RgbdFrame& frame, const std::vector<std::string>& geom_names, const std::filesystem::path& dir) {
+  return {{dir / "color.png", colorPng(frame)},
+          {dir / "depth.png", depthPng(frame)},
+          {dir / "segmentation.png", segmentationPng(frame)},
+          {dir / "segmentation_ids.png", segmentationIdsPng(frame)},
+          {dir / "camera.json", cameraJson(frame, geom_names).dump(2) + "\n"}};
 }
 
 }  // namespace handover::cli

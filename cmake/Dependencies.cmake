@@ -7,6 +7,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(CLI11 2 REQUIRED)  # the command line (app/ only)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 

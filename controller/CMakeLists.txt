@@ -2,7 +2,7 @@
 # dependency order.
 
 # Types, strict YAML reading, input errors, SIMD lanes, where the data lives.
-add_library(handover_common common/config_fields.cc common/scenes_dir.cc common/yaml_reader.cc)
+add_library(handover_common common/config_fields.cc common/scenes_dir.cc common/write_file.cc common/yaml_reader.cc)
 target_include_directories(handover_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(handover_common PRIVATE HANDOVER_DEFAULT_SCENES_DIR="${HANDOVER_DEFAULT_SCENES_DIR}")
 target_link_libraries(handover_common PUBLIC Eigen3::Eigen yaml-cpp)

@@ -24,7 +24,7 @@ packages=(
   # MuJoCo 2.2.2; its CMake target names /usr/include/libqhull_r and calls find_dependency(OpenGL).
   libmujoco-dev libqhull-dev libgl-dev libopengl-dev
   libosmesa6-dev libopencv-dev
-  nlohmann-json3-dev libyaml-cpp-dev
+  nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 missing=()

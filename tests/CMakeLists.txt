@@ -25,6 +25,8 @@ handover_test(test_motion_metrics handover_harness)
 handover_test(test_stats handover_harness)
 handover_test(test_progress_line handover_harness)
 handover_test(test_write_file handover_harness)
+handover_test(test_stored_result handover_harness)
+handover_test(test_input_fuzz handover_harness)
 handover_test(test_urdf_to_mjcf handover_sim)
 handover_test(test_worker_pool handover_mpc)
 handover_test(test_kinematics handover_sim)
@@ -53,7 +55,7 @@ handover_test(test_mpc_proposal handover_motion)
 # The smoke suite end to end, as CI runs it: every method on the smoke scenarios, summaries written.
 add_test(NAME bench_smoke_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/smoke_suite)
 add_test(NAME bench_smoke_suite
-         COMMAND handover bench --suite smoke --jobs 2 --quiet 1 --out ${CMAKE_BINARY_DIR}/smoke_suite)
+         COMMAND handover bench --suite smoke --jobs 2 --quiet --out ${CMAKE_BINARY_DIR}/smoke_suite)
 set_tests_properties(bench_smoke_clean PROPERTIES FIXTURES_SETUP smoke_dir)
 set_tests_properties(bench_smoke_suite PROPERTIES FIXTURES_REQUIRED smoke_dir TIMEOUT 900
                      PASS_REGULAR_EXPRESSION "smoke: 10 episodes run, 0 reused")

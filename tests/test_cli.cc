@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sys/wait.h>
@@ -44,13 +45,17 @@ TEST(Cli, BadArgumentsExitWithCode2AndSayWhy) {
     const char* args;
     const char* says;
   };
-  for (const Case& c : {Case{"", "usage"}, Case{"nosuchcommand", "unknown command"},
-                        Case{"fk", "missing required option '--q'"}, Case{"fk --q 1,2,3", "expected 7"},
+  for (const Case& c : {Case{"", "Usage: handover"}, Case{"nosuchcommand", "unknown command"},
+                        Case{"fk", "--q is required"}, Case{"fk --q 1,2,3", "expected 7"},
                         Case{"fk --q 0,0,0,-1,0,1,nan", "not a finite number"},
-                        Case{"fk --q 0,0,0,0,0,1,0", "joint 4"}, Case{"fk --q 0,0,0,-1,0,1,0 --bogus 1", "unknown option"},
-                        Case{"render", "missing required option '--out'"},
-                        Case{"render --out /tmp/x --width 0", "--width"},
-                        Case{"reach", "missing required option '--target'"},
+                        Case{"fk --q 0,0,0,0,0,1,0", "joint 4"}, Case{"fk --q 0,0,0,-1,0,1,0 --bogus 1", "were not expected: 1 --bogus"},
+                        Case{"fk --q 0,0,0,-1,0,1,0 --q 0,0,0,-1,0,1,0", "--q: At Most 1 required but received 2"},
+                        Case{"render", "--out is required"},
+                        Case{"render --out /tmp/x --width 0", "--width: Value 0 not in range 16 to 4096"},
+                        Case{"render --out /tmp/handover_never_written --view 1,0,1,1,0,1", "must not sit on the point it looks at"},
+                        Case{"render --out /tmp/handover_never_written --view 1,0,2,1,0,0", "must not look straight up or down"},
+                        Case{"reach --target 0.5,0,0.3,0,1,0,0 --timeout nan", "--timeout: 'nan' is not a finite number"},
+                        Case{"reach", "--target is required"},
                         Case{"reach --target 0.5,0,0.3,1,0,0", "expected 7"},
                         Case{"reach --target 2,0,0.3,1,0,0,0", "beyond the Panda's reach"},
                         Case{"reach --target 0.5,0,0.3,0,0,0,0", "quaternion"},
@@ -64,7 +69,7 @@ TEST(Cli, BadArgumentsExitWithCode2AndSayWhy) {
 TEST(Cli, RenderWritesColourDepthAndSegmentation) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "handover_cli_render_test";
   std::filesystem::remove_all(dir);
-  const Result r = run("render --out " + dir.string() + " --width 320 --height 180 --shadows 0");
+  const Result r = run("render --out " + dir.string() + " --width 320 --height 180 --no-shadows");
   ASSERT_EQ(r.code, 0) << r.out;
   const cv::Mat color = cv::imread((dir / "color.png").string(), cv::IMREAD_UNCHANGED);
   const cv::Mat depth = cv::imread((dir / "depth.png").string(), cv::IMREAD_UNCHANGED);
@@ -88,7 +93,7 @@ TEST(Cli, RenderScenarioShowsTheHumanHoldingTheObject) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "handover_cli_render_scenario";
   std::filesystem::remove_all(dir);
   const std::string scenario = std::string(HANDOVER_TEST_SCENES_DIR) + "/scenarios/location_cracker_box_center_side.yaml";
-  const Result r = run("render --scenario " + scenario + " --out " + dir.string() + " --width 320 --height 180 --shadows 0");
+  const Result r = run("render --scenario " + scenario + " --out " + dir.string() + " --width 320 --height 180 --no-shadows");
   ASSERT_EQ(r.code, 0) << r.out;
   const cv::Mat ids = cv::imread((dir / "segmentation_ids.png").string(), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(ids.type(), CV_16UC1);
@@ -125,19 +130,47 @@ TEST(Cli, MalformedScenarioExitsWithCode2NamingFileAndKey) {
   std::filesystem::remove(bad);
 }
 
+// Every sub-command lists its options and their defaults; `handover` alone and unknown commands exit 2.
+TEST(Cli, EverySubcommandAnswersHelpWithItsOptions) {
+  const std::map<std::string, std::vector<std::string>> expected = {
+      {"run", {"--scenario", "--method", "--seed", "=1", "--out", "--record", "--config", "--perception", "{vision,oracle}"}},
+      {"bench", {"--suite", "--out", "--methods", "--trials", "--successes", "--jobs", "--config", "--perception", "--quiet"}},
+      {"render", {"--out", "--scenario", "--view", "--width", "=1280", "--height", "=720", "--no-shadows"}},
+      {"perceive", {"--scenario", "--out", "--at", "--width", "--height", "--config", "--execute"}},
+      {"reach", {"--target", "--record", "--timeout", "=10", "--config"}},
+      {"fk", {"--q"}},
+      {"config", {"--config"}}};
+  for (const auto& [command, options] : expected) {
+    const Result r = run(command + " --help");
+    EXPECT_EQ(r.code, 0) << command << "\n" << r.out;
+    EXPECT_NE(r.out.find("Usage: handover " + command), std::string::npos) << r.out;
+    for (const std::string& o : options) EXPECT_NE(r.out.find(o), std::string::npos) << command << " --help lacks " << o << "\n" << r.out;
+  }
+  const Result top = run("--help");
+  EXPECT_EQ(top.code, 0);
+  for (const auto& [command, options] : expected) EXPECT_NE(top.out.find("  " + command + " "), std::string::npos) << command;
+  EXPECT_NE(top.out.find("Exit codes: 0 success, 1 the handover failed"), std::string::npos) << top.out;
+  const Result unknown = run("simulate --scenario x");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.out.find("unknown command 'simulate' (known: run, bench, render, perceive, reach, fk, config"), std::string::npos)
+      << unknown.out;
+}
+
 TEST(Cli, RunAndBenchRejectUnknownNamesWithCode2) {
   const std::string scenario = std::string(HANDOVER_TEST_SCENES_DIR) + "/scenarios/location_banana_center_end.yaml";
   struct Case {
     std::string args, says;
   };
   for (const Case& c : {Case{"run --scenario " + scenario + " --method rrt", "unknown method (known: mpc, mpc-r, mpc-goalset, yang2021, yang2021-r)"},
-                        Case{"run --method mpc", "missing required option '--scenario'"},
-                        Case{"run --scenario " + scenario + " --method mpc --seed -4", "--seed"},
+                        Case{"run --method mpc", "--scenario is required"},
+                        Case{"run --scenario " + scenario + " --method mpc --seed -4", "--seed: Value -4 not in range"},
+                        Case{"run --scenario " + scenario + " --method mpc --perception camera", "--perception: camera not in {vision,oracle}"},
                         Case{"bench --suite everything --out /tmp/handover_never_written", "unknown suite (known: location, rotation, household, smoke, perception)"},
                         Case{"bench --suite smoke --methods mpc,foo --out /tmp/handover_never_written", "--methods: foo: unknown method"},
                         Case{"bench --suite smoke --methods mpc,yang2021,mpc --out /tmp/handover_never_written", "mpc named twice"},
                         Case{"bench --suite smoke --methods '' --out /tmp/handover_never_written", "no method named"},
-                        Case{"bench --suite smoke", "missing required option '--out'"}}) {
+                        Case{"bench --suite smoke", "--out is required"},
+                        Case{"bench --suite smoke --out /tmp/handover_never_written --trials 2 --successes 3", "more than --trials 2"}}) {
     const Result r = run(c.args);
     EXPECT_EQ(r.code, 2) << c.args << "\n" << r.out;
     EXPECT_NE(r.out.find(c.says), std::string::npos) << c.args << "\n" << r.out;
@@ -220,16 +253,24 @@ TEST(Cli, PerceiveWritesMasksCloudGraspsAndStageTimes) {
 TEST(Cli, BenchResumesWithoutRedoingFinishedEpisodes) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "handover_cli_bench";
   std::filesystem::remove_all(dir);
-  const std::string args = "bench --suite smoke --methods yang2021 --jobs 2 --quiet 1 --out " + dir.string();
+  const std::string args = "bench --suite smoke --methods yang2021 --jobs 2 --quiet --out " + dir.string();
   Result r = run(args);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("2 episodes run, 0 reused"), std::string::npos) << r.out;
   const auto episode = dir / "episodes" / "location_pepper_bottle_center_lying" / "yang2021" / "seed_1.json";
   ASSERT_TRUE(std::filesystem::exists(episode));
-  std::filesystem::remove(episode);  // as if interrupted before it finished
+  std::ofstream(episode.string()) << "{\"success\": true}\n";  // valid JSON, but not an episode
   r = run(args);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("1 episodes run, 1 reused"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("resume: redoing " + episode.string() + ": incomplete: /scenario: missing"), std::string::npos) << r.out;
+  const nlohmann::json redone = nlohmann::json::parse(std::ifstream(episode.string()));
+  EXPECT_EQ(redone["scenario"], "location_pepper_bottle_center_lying");
+  EXPECT_EQ(redone["config_fingerprint"].get<std::string>().size(), 16u);
+  // Another configuration in the same folder: refused before any episode, naming the folder.
+  r = run(args + " --perception oracle");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(dir.string() + ": holds episodes of another configuration"), std::string::npos) << r.out;
   std::ifstream in((dir / "summary.csv").string());
   std::string header, row;
   std::getline(in, header);

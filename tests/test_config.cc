@@ -74,16 +74,22 @@ TEST(Config, EveryErrorNamesTheFileTheKeyPathAndTheReason) {
   for (const Case& c : {Case{"costs: {pose_goal: {wieght: 1}}", "run.yaml: costs.pose_goal.wieght: unknown key"},
                         Case{"costs: {no_such_cost: {weight: 1}}", "run.yaml: costs.no_such_cost: unknown key"},
                         Case{"costs: {stop: {weight: -3}}", "run.yaml: costs.stop.weight: value -3 outside"},
-                        Case{"costs: {occlusion: {radius: abc}}", "costs.occlusion.radius: expected a finite number"},
+                        Case{"costs: {occlusion: {radius: abc}}", "costs.occlusion.radius: expected a finite number, found 'abc'"},
+                        Case{"costs: {occlusion: {radius: [1]}}", "costs.occlusion.radius: expected a finite number, found a list"},
+                        Case{"costs: {occlusion: {radius: {r: 1}}}", "costs.occlusion.radius: expected a finite number, found a map"},
+                        Case{"costs: {occlusion: {radius: }}", "costs.occlusion.radius: expected a finite number, found nothing"},
+                        Case{"costs: {occlusion: {[radius]: 1}}", "run.yaml: costs.occlusion (line 1): a key must be a name, found a list"},
+                        Case{"costs: 3", "run.yaml: costs: expected a map of keys, found '3'"},
                         Case{"costs: {hand_collision: {enabled: maybe}}", "costs.hand_collision.enabled: expected true or false"},
                         Case{"mppi: {particles: 2.5}", "mppi.particles: expected an integer"},
                         Case{"mppi: {seed: -1}", "mppi.seed: expected a non-negative integer"},
                         Case{"mppi: {particles: 4}", "mppi.zero_sequences: needs particles >= zero_sequences + 2"},
-                        Case{"mppi: {dt: [0.02]}", "mppi.dt: expected a list of at least 2 numbers"},
+                        Case{"mppi: {dt: [0.02]}", "mppi.dt: expected a list of at least 2 numbers, found 1"},
+                        Case{"mppi: {dt: 0.02}", "mppi.dt: expected a list of at least 2 numbers, found '0.02'"},
                         Case{"task: {workspace_min: [1, 1, 1], workspace_max: [0, 0, 0]}", "task.workspace_min: must be below"},
                         Case{"task: {place_position: [0.3, 0.1]}", "task.place_position: expected 3 numbers"},
                         Case{"episode: {body_tracking: {rate_hz: 0}}", "episode.body_tracking.rate_hz: value 0 outside"},
-                        Case{"oracle: {sampling: {depths: [0.5]}}", "oracle.sampling.depths: every item must be a number"},
+                        Case{"oracle: {sampling: {depths: [0.5]}}", "oracle.sampling.depths: item 0 must be a number in [0, 0.05], found '0.5'"},
                         Case{"obstacles: {hand_sphere_radius: 1}", "obstacles.hand_sphere_radius: value 1 outside"},
                         Case{"proposal: {speed: fast}", "proposal.speed: expected a finite number"},
                         Case{"contact: {consecutive: 0}", "contact.consecutive: value 0 outside"},
@@ -95,9 +101,40 @@ TEST(Config, EveryErrorNamesTheFileTheKeyPathAndTheReason) {
                         Case{"mppi:\n  particles: 64\n  particles: 128\n", "run.yaml: mppi.particles (line 3): duplicated key"},
                         Case{"costs: {stop: {weight: 1, weight: 2}}", "costs.stop.weight (line 1): duplicated key"}}) {
     const std::string error = errorOf(c.yaml);
+    SCOPED_TRACE(c.yaml);
     EXPECT_NE(error.find(c.says), std::string::npos) << c.yaml << "\n  said: " << error;
   }
   EXPECT_EQ(errorOf("costs: {stop: {weight: 3}}\nmppi: {particles: 64}"), "");
+}
+
+TEST(Config, NestingIsCappedBeforeTheParserRecurses) {
+  const std::string deep_flow = "costs: " + std::string(100000, '[') + std::string(100000, ']') + "\n";
+  EXPECT_EQ(errorOf(deep_flow), "run.yaml: line 1: nested deeper than 64 levels");
+  std::string deep_block = "a:\n";
+  for (int i = 1; i < 900; ++i) deep_block += std::string(i, ' ') + "a:\n";
+  EXPECT_NE(errorOf(deep_block).find("nested deeper than 64 levels"), std::string::npos) << errorOf(deep_block);
+  // Brackets inside quoted text are text.
+  EXPECT_EQ(errorOf("task: {place_position: [0.3, 0.1, 0.4]}  # \"[[[[\"\n"), "");
+}
+
+TEST(Config, DirectoriesMissingAndOversizedFilesAreRefusedByName) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "handover_config_dir";
+  std::filesystem::create_directories(dir);
+  const auto errorOfFile = [](const std::string& path) {
+    try {
+      loadEpisodeConfig(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(errorOfFile(dir.string()), dir.string() + ": is a directory, not a YAML file");
+  EXPECT_EQ(errorOfFile((dir / "none.yaml").string()), (dir / "none.yaml").string() + ": cannot open file: no such file");
+  const std::filesystem::path big = dir / "big.yaml";
+  std::ofstream(big) << "# " << std::string(YamlReader::kMaxBytes, 'x') << "\n";
+  EXPECT_NE(errorOfFile(big.string()).find(big.string() + ": file of "), std::string::npos);
+  EXPECT_NE(errorOfFile(big.string()).find("larger than the 1024 KiB"), std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Config, ATypoFailsWhenTheFileIsReadWhateverTheMethod) {

@@ -94,7 +94,7 @@ TEST(Scenario, MalformedFilesNameTheKeyAndTheReason) {
   EXPECT_EQ(k6, "hand_position");
   EXPECT_NE(r6.find("into the table top"), std::string::npos) << r6;
   EXPECT_EQ(errorOf("object: banana\nlocation: center\nrotate_deg: 400\n").first, "rotate_deg");
-  EXPECT_EQ(errorOf("object: banana\nlocation: center\nrotate_deg: .nan\n").second, "expected a finite number");
+  EXPECT_EQ(errorOf("object: banana\nlocation: center\nrotate_deg: .nan\n").second, "expected a finite number, found '.nan'");
   EXPECT_EQ(errorOf("object: banana\nlocation: center\napproach: {duration: 2}\n").first, "approach.duration");
   EXPECT_EQ(errorOf("object: banana\nlocation: center\nwithdraw: {duration_s: 1}\n"), P("withdraw.at_s", "missing"));
   EXPECT_EQ(errorOf("object: banana\nlocation: center\nhand_rpy_deg: [0, 0]\n").first, "hand_rpy_deg");

@@ -1,5 +1,7 @@
 #include "benchmarks/harness/episode_config.h"
 
+#include "controller/common/fingerprint.h"
+
 namespace handover {
 
 void fields(ConfigFields& f, ModuleRate& c) {
@@ -29,5 +31,7 @@ void fields(ConfigFields& f, EpisodeConfig& c) {
 }
 
 EpisodeConfig loadEpisodeConfig(const std::string& path) { return loadConfigFile<EpisodeConfig>(path); }
+
+std::string configFingerprint(const EpisodeConfig& c) { return fingerprintHex(fnv1a(configToYamlText(c))); }
 
 }  // namespace handover

@@ -38,5 +38,7 @@ void fields(ConfigFields& f, EpisodeConfig& c);
 
 // InputError naming the file and the key path for an unknown key, a wrong type or a value out of range.
 EpisodeConfig loadEpisodeConfig(const std::string& path);
+// Of every key's value (configToYamlText), so a file that sets a key to its default changes nothing.
+std::string configFingerprint(const EpisodeConfig& c);
 
 }  // namespace handover

@@ -25,6 +25,9 @@ nlohmann::json toJson(const EpisodeResult& r, bool timing) {
       {"method", r.method},
       {"perception", r.perception},
       {"seed", r.seed},
+      {"config_fingerprint", r.config_fingerprint},
+      {"scenario_fingerprint", r.scenario_fingerprint},
+      {"version", r.version},
       {"success", r.success},
       {"failure", r.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.failure)},
       {"approach_time_s", orNull(r.approach_time_s)},
@@ -58,6 +61,18 @@ nlohmann::json toJson(const EpisodeResult& r, bool timing) {
     j["sim_seconds_per_wall_second"] = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
   }
   return j;
+}
+
+const std::vector<RequiredKey>& episodeRequiredKeys() {
+  static const std::vector<RequiredKey> keys = {
+      {"/scenario", JsonType::string},          {"/method", JsonType::string},
+      {"/seed", JsonType::integer},             {"/success", JsonType::boolean},
+      {"/failure", JsonType::string_or_null},   {"/approach_time_s", JsonType::number_or_null},
+      {"/total_time_s", JsonType::number_or_null}, {"/tcp_speed/median", JsonType::number_or_null},
+      {"/tcp_jerk/median", JsonType::number_or_null}, {"/min_hand_distance_m", JsonType::number_or_null},
+      {"/occluded_fraction", JsonType::number_or_null}, {"/sim_time_s", JsonType::number},
+      {"/version", JsonType::string}};
+  return keys;
 }
 
 std::string summaryLine(const EpisodeResult& r) {

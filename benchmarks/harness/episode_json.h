@@ -4,10 +4,13 @@
 #include <nlohmann/json.hpp>
 
 #include "benchmarks/harness/episode_runner.h"
+#include "benchmarks/harness/stored_result.h"
 
 namespace handover {
 
 nlohmann::json toJson(const EpisodeResult& r, bool timing = true);
+// The keys (with their types) a suite's summary reads from an episode file: what a resumed file must have.
+const std::vector<RequiredKey>& episodeRequiredKeys();
 // One line for the terminal.
 std::string summaryLine(const EpisodeResult& r);
 

@@ -10,7 +10,9 @@
 
 #include "benchmarks/harness/episode_perception.h"
 #include "benchmarks/harness/motion_metrics.h"
+#include "benchmarks/harness/program_version.h"
 #include "controller/collision/collision_model.h"
+#include "controller/common/fingerprint.h"
 #include "controller/common/scoped_timer.h"
 #include "controller/geometry/primitive_distance.h"
 #include "controller/pipeline/handover_pipeline.h"
@@ -140,6 +142,9 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   result.scenario = scenario.name;
   result.method = method.name;
   result.seed = seed;
+  result.config_fingerprint = configFingerprint(config);
+  result.scenario_fingerprint = fingerprintHex(scenario.fingerprint);
+  result.version = programVersion();
   RobotState state;
   RgbdFrame frame;
   bool opening_checked = false;
@@ -236,6 +241,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
     }
   }
   if (!result.success && result.failure.empty()) result.failure = "timeout";
+  if (video) video->finish();
 
   const double t0 = handover->human().motion().handoverPoseTime();
   const TaskTimes& times = task.times();

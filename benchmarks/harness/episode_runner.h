@@ -45,6 +45,8 @@ struct EpisodeResult {
   std::string scenario, method;
   std::string perception;  // vision | oracle
   uint64_t seed = 0;
+  // What produced it: the effective configuration, the scenario's files (fingerprint.h), the program.
+  std::string config_fingerprint, scenario_fingerprint, version;
   bool success = false;
   std::string failure;  // empty on success
   double approach_time_s = -1, total_time_s = -1;

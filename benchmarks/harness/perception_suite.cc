@@ -10,9 +10,13 @@
 
 #include "benchmarks/harness/episode_runner.h"
 #include "benchmarks/harness/perceive.h"
+#include "benchmarks/harness/program_version.h"
 #include "benchmarks/harness/progress_line.h"
+#include "benchmarks/harness/stored_result.h"
 #include "benchmarks/harness/suite.h"
-#include "benchmarks/harness/write_file.h"
+#include "controller/common/write_file.h"
+#include "controller/common/fingerprint.h"
+#include "controller/common/input_error.h"
 #include "controller/common/scenes_dir.h"
 
 namespace handover {
@@ -48,6 +52,9 @@ nlohmann::json measureScenario(const Scenario& s, const PerceptionSuiteOptions& 
   const TrackingStats& t = m.tracking;
   return {
       {"scenario", s.name},
+      {"config_fingerprint", configFingerprint(config)},
+      {"scenario_fingerprint", fingerprintHex(s.fingerprint)},
+      {"version", programVersion()},
       {"handover_pose", {{"hand_iou", p.hand_iou}, {"object_iou", p.object_iou}, {"tracked", p.hand.tracked},
                          {"tracking_error_m", p.tracking_error_m}, {"grasps", p.grasps.size()}, {"grasps_held", held},
                          {"grasps_touching_the_hand", contacts},
@@ -69,6 +76,21 @@ nlohmann::json measureScenario(const Scenario& s, const PerceptionSuiteOptions& 
                 {"vision_ms_per_sim_s", computePerSecond(v)},
                 {"oracle_ms_per_sim_s", computePerSecond(r)}}},
   };
+}
+
+// What writeSummary reads from a row.
+const std::vector<RequiredKey>& rowRequiredKeys() {
+  using T = JsonType;
+  static const std::vector<RequiredKey> keys = {
+      {"/handover_pose/hand_iou", T::number_or_null}, {"/handover_pose/object_iou", T::number_or_null},
+      {"/handover_pose/grasps", T::integer}, {"/handover_pose/grasps_held", T::integer},
+      {"/handover_pose/top_grasp_held", T::boolean_or_null},
+      {"/episode/frames_approaching", T::integer}, {"/episode/hand_iou_approaching", T::number_or_null},
+      {"/episode/object_iou_approaching", T::number_or_null}, {"/episode/tracking_error_mean_m", T::number_or_null},
+      {"/episode/occluded_frames", T::integer}, {"/episode/dropouts_occluded", T::integer},
+      {"/episode/clear_frames", T::integer}, {"/episode/dropouts_clear", T::integer},
+      {"/cost/vision_over_oracle", T::number_or_null}, {"/version", T::string}};
+  return keys;
 }
 
 std::string fmt(double v, int digits = 3) {
@@ -102,23 +124,23 @@ void writeSummary(const PerceptionSuiteOptions& o, const std::vector<nlohmann::j
     const auto& c = r["cost"];
     const bool approaching = e["frames_approaching"].get<int>() > 0;
     const std::string top_held = h["top_grasp_held"].is_null() ? "no grasp" : h["top_grasp_held"].get<bool>() ? "yes" : "no";
-    md += "| " + r["scenario"].get<std::string>() + " | " + fmt(h["hand_iou"]) + " | " + fmt(h["object_iou"]) + " | " +
-          (approaching ? fmt(e["hand_iou_approaching"]) : "") + " | " + (approaching ? fmt(e["object_iou_approaching"]) : "") + " | " +
+    md += "| " + r["scenario"].get<std::string>() + " | " + fmt(numberOrNan(h["hand_iou"])) + " | " + fmt(numberOrNan(h["object_iou"])) + " | " +
+          (approaching ? fmt(numberOrNan(e["hand_iou_approaching"])) : "") + " | " + (approaching ? fmt(numberOrNan(e["object_iou_approaching"])) : "") + " | " +
           std::to_string(h["grasps"].get<int>()) + " | " + std::to_string(h["grasps_held"].get<int>()) + " | " + top_held + " | " +
-          fmt(e["tracking_error_mean_m"]) + " | " + std::to_string(e["dropouts_occluded"].get<int>()) + "/" +
+          fmt(numberOrNan(e["tracking_error_mean_m"])) + " | " + std::to_string(e["dropouts_occluded"].get<int>()) + "/" +
           std::to_string(e["occluded_frames"].get<int>()) + " | " + std::to_string(e["dropouts_clear"].get<int>()) + "/" +
-          std::to_string(e["clear_frames"].get<int>()) + " | " + fmt(c["vision_over_oracle"], 2) + " |\n";
-    csv += r["scenario"].get<std::string>() + "," + fmt(h["hand_iou"]) + "," + fmt(h["object_iou"]) + "," +
-           fmt(e["hand_iou_approaching"]) + "," + fmt(e["object_iou_approaching"]) + "," + std::to_string(e["frames_approaching"].get<int>()) +
+          std::to_string(e["clear_frames"].get<int>()) + " | " + fmt(numberOrNan(c["vision_over_oracle"]), 2) + " |\n";
+    csv += r["scenario"].get<std::string>() + "," + fmt(numberOrNan(h["hand_iou"])) + "," + fmt(numberOrNan(h["object_iou"])) + "," +
+           fmt(numberOrNan(e["hand_iou_approaching"])) + "," + fmt(numberOrNan(e["object_iou_approaching"])) + "," + std::to_string(e["frames_approaching"].get<int>()) +
            "," + std::to_string(h["grasps"].get<int>()) + "," + std::to_string(h["grasps_held"].get<int>()) + "," + top_held + "," +
-           fmt(e["tracking_error_mean_m"]) + "," + std::to_string(e["occluded_frames"].get<int>()) + "," +
+           fmt(numberOrNan(e["tracking_error_mean_m"])) + "," + std::to_string(e["occluded_frames"].get<int>()) + "," +
            std::to_string(e["dropouts_occluded"].get<int>()) + "," + std::to_string(e["clear_frames"].get<int>()) + "," +
-           std::to_string(e["dropouts_clear"].get<int>()) + "," + fmt(c["vision_over_oracle"]) + "\n";
-    hand += h["hand_iou"].get<double>();
-    object += h["object_iou"].get<double>();
+           std::to_string(e["dropouts_clear"].get<int>()) + "," + fmt(numberOrNan(c["vision_over_oracle"])) + "\n";
+    hand += numberOrNan(h["hand_iou"]);
+    object += numberOrNan(h["object_iou"]);
     if (approaching) {
-      hand_a += e["hand_iou_approaching"].get<double>();
-      object_a += e["object_iou_approaching"].get<double>();
+      hand_a += numberOrNan(e["hand_iou_approaching"]);
+      object_a += numberOrNan(e["object_iou_approaching"]);
       ++n_a;
     }
     grasps += h["grasps"].get<int>();
@@ -126,8 +148,8 @@ void writeSummary(const PerceptionSuiteOptions& o, const std::vector<nlohmann::j
     if (!h["top_grasp_held"].is_null()) ++with_grasps, top += h["top_grasp_held"].get<bool>();
     occluded += e["occluded_frames"].get<int>(), drop_occ += e["dropouts_occluded"].get<int>();
     clear += e["clear_frames"].get<int>(), drop_clear += e["dropouts_clear"].get<int>();
-    ratios.push_back(c["vision_over_oracle"].get<double>());
-    errors.push_back(e["tracking_error_mean_m"].get<double>());
+    ratios.push_back(numberOrNan(c["vision_over_oracle"]));
+    errors.push_back(numberOrNan(e["tracking_error_mean_m"]));
   }
   const double n = static_cast<double>(rows.size());
   md += "\n| over " + std::to_string(rows.size()) + " scenarios | value |\n|---|---|\n";
@@ -155,16 +177,23 @@ PerceptionSuiteReport runPerceptionSuite(const PerceptionSuiteOptions& o, const 
   std::vector<nlohmann::json> rows(scenarios.size());
   std::vector<bool> done(scenarios.size(), false);
   PerceptionSuiteReport report;
+  const std::string fingerprint = configFingerprint(config);
   for (size_t i = 0; i < scenarios.size(); ++i) {
     const fs::path p = fs::path(o.out) / "scenarios" / (scenarios[i].name + ".json");
     if (!fs::exists(p)) continue;
-    try {
-      std::ifstream in(p);
-      rows[i] = nlohmann::json::parse(in);
-      done[i] = true;
-      ++report.scenarios_reused;
-    } catch (const nlohmann::json::exception&) {
+    const ResultIdentity expected{{{"/scenario", scenarios[i].name}, {"/episode/method", o.method}}, fingerprint,
+                                  fingerprintHex(scenarios[i].fingerprint)};
+    StoredResult stored = readStoredResult(p, rowRequiredKeys(), expected);
+    if (stored.verdict == StoredResult::Verdict::other_configuration)
+      throw InputError(o.out, "", "holds results of another configuration (" + p.string() + ": " + stored.reason +
+                                      "); give another --out, or remove the folder to start again");
+    if (stored.verdict == StoredResult::Verdict::redo) {
+      std::fprintf(stderr, "resume: redoing %s: %s\n", p.string().c_str(), stored.reason.c_str());
+      continue;
     }
+    rows[i] = std::move(stored.json);
+    done[i] = true;
+    ++report.scenarios_reused;
   }
   std::mutex mutex;
   ProgressLine line;

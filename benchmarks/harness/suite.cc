@@ -1,7 +1,5 @@
 #include "benchmarks/harness/suite.h"
 
-#include "benchmarks/harness/progress_line.h"
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -16,8 +14,11 @@
 #include <thread>
 
 #include "benchmarks/harness/episode_json.h"
+#include "benchmarks/harness/program_version.h"
 #include "benchmarks/harness/progress_line.h"
-#include "benchmarks/harness/write_file.h"
+#include "benchmarks/harness/stored_result.h"
+#include "controller/common/write_file.h"
+#include "controller/common/fingerprint.h"
 #include "controller/pipeline/methods.h"
 #include "controller/common/input_error.h"
 #include "sim/mjcf/scene_builder.h"
@@ -67,16 +68,17 @@ struct Aggregate {
   std::map<std::string, int> failures;
   void add(const nlohmann::json& r) {
     ++episodes;
-    jerk_median.push_back(r["tcp_jerk"]["median"].get<double>());
-    speed_median.push_back(r["tcp_speed"]["median"].get<double>());
-    min_distance.push_back(r["min_hand_distance_m"].get<double>());
-    occluded.push_back(r["occluded_fraction"].get<double>());
+    // Keys and types were checked (episodeRequiredKeys) when the file was read back.
+    jerk_median.push_back(numberOrNan(r["tcp_jerk"]["median"]));
+    speed_median.push_back(numberOrNan(r["tcp_speed"]["median"]));
+    min_distance.push_back(numberOrNan(r["min_hand_distance_m"]));
+    occluded.push_back(numberOrNan(r["occluded_fraction"]));
     if (r["success"].get<bool>()) {
       ++successes;
-      approach.push_back(r["approach_time_s"].get<double>());
-      total.push_back(r["total_time_s"].get<double>());
+      approach.push_back(numberOrNan(r["approach_time_s"]));
+      total.push_back(numberOrNan(r["total_time_s"]));
     } else {
-      ++failures[r["failure"].get<std::string>()];
+      ++failures[r["failure"].is_string() ? r["failure"].get<std::string>() : "unknown"];
     }
   }
 };
@@ -170,20 +172,38 @@ SuiteReport runSuite(const SuiteOptions& options, const EpisodeConfig& config) {
     for (const std::string& m : o.methods) configs.push_back({s.source, s.name, m, {}});
 
   SuiteReport report;
-  // Reuse finished episodes, in seed order, as far as they go.
-  for (Config& c : configs) {
+  // Reuse finished episodes, in seed order, as far as they go; refuse a folder of another configuration
+  // before any episode runs.
+  const std::string fingerprint = configFingerprint(config);
+  std::map<std::string, int> reused_versions;
+  for (size_t i = 0; i < configs.size(); ++i) {
+    Config& c = configs[i];
+    const ResultIdentity identity{{{"/scenario", c.scenario}, {"/method", c.method}}, fingerprint,
+                                  fingerprintHex(scenarios[i / o.methods.size()].fingerprint)};
     for (int seed = 1; seed <= o.max_trials && c.successes() < o.successes; ++seed) {
       const fs::path p = episodePath(o.out, c, seed);
       if (!fs::exists(p)) break;
-      std::ifstream in(p);
-      try {
-        c.results.push_back(nlohmann::json::parse(in));
-      } catch (const nlohmann::json::exception&) {
-        break;  // unreadable: run it again
+      ResultIdentity expected = identity;
+      expected.fields.push_back({"/seed", seed});
+      StoredResult stored = readStoredResult(p, episodeRequiredKeys(), expected);
+      if (stored.verdict == StoredResult::Verdict::other_configuration)
+        throw InputError(o.out, "", "holds episodes of another configuration (" + p.string() + ": " + stored.reason +
+                                        "); give another --out, or remove the folder to start again");
+      if (stored.verdict == StoredResult::Verdict::redo) {
+        std::fprintf(stderr, "resume: redoing %s: %s\n", p.string().c_str(), stored.reason.c_str());
+        ++report.episodes_redone;
+        break;
       }
+      ++reused_versions[stored.json["version"].get<std::string>()];
+      c.results.push_back(std::move(stored.json));
       ++report.episodes_reused;
     }
   }
+  // Only the configuration is checked: say when reused episodes come from another build of the program.
+  for (const auto& [version, n] : reused_versions)
+    if (version != programVersion())
+      std::fprintf(stderr, "resume: %d reused episodes were written by handover %s (this is %s)\n", n, version.c_str(),
+                   programVersion());
 
   std::mutex mutex;
   size_t next = 0;

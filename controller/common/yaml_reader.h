@@ -17,6 +17,12 @@ namespace handover {
 
 class YamlReader {
  public:
+  static constexpr size_t kMaxBytes = 1 << 20;  // the largest shipped file is ~5 KiB
+  static constexpr int kMaxDepth = 64;          // nesting of maps and lists
+  static constexpr long kMaxValues = 100000;    // keys and items, aliases counted at each use
+
+  // Refuses a path that is missing, a directory, or larger than kMaxBytes (InputError naming it).
+  static std::string readText(const std::string& path);
   static YamlReader fromFile(const std::string& path);
   static YamlReader fromString(const std::string& text, const std::string& source);
 
@@ -53,6 +59,8 @@ class YamlReader {
   void finish() const;  // throws InputError for any key not read
 
   const std::string& source() const { return source_; }
+  // A hash of the whole text read (fingerprint.h): what an episode was run from.
+  std::uint64_t fingerprint() const { return fingerprint_; }
   std::string path(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
 
@@ -63,6 +71,7 @@ class YamlReader {
   YAML::Node node_;
   std::string source_, prefix_;
   std::shared_ptr<std::set<std::string>> used_;
+  std::uint64_t fingerprint_ = 0;
 };
 
 }  // namespace handover

@@ -1,5 +1,6 @@
 #pragma once
-// Writes RGBD frames as images: colour PNG, depth as 16-bit PNG in millimetres, segmentation.
+// RGBD frames as image files' bytes (written whole by write_file.h): colour PNG, depth as 16-bit PNG in
+// millimetres, segmentation.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -8,16 +9,16 @@
 
 namespace handover {
 
-void writeColorPng(const RgbdFrame& frame, const std::string& path);
+std::string colorPng(const RgbdFrame& frame);
 // 0 = no return; depths beyond 65.535 m saturate.
-void writeDepthPng(const RgbdFrame& frame, const std::string& path);
+std::string depthPng(const RgbdFrame& frame);
 // Each id gets a distinct colour (background black): for looking at.
-void writeSegmentationPng(const RgbdFrame& frame, const std::string& path);
+std::string segmentationPng(const RgbdFrame& frame);
 // 16-bit: id + 1, 0 = background: for reading back.
-void writeSegmentationIdsPng(const RgbdFrame& frame, const std::string& path);
+std::string segmentationIdsPng(const RgbdFrame& frame);
 // 8-bit mask, 255 where `mask` is nonzero.
-void writeMaskPng(const std::vector<uint8_t>& mask, int width, int height, const std::string& path);
+std::string maskPng(const std::vector<uint8_t>& mask, int width, int height);
 // Points as an ASCII PLY file (x, y, z in metres).
-void writePly(const std::vector<Eigen::Vector3d>& points, const std::string& path);
+std::string plyText(const std::vector<Eigen::Vector3d>& points);
 
 }  // namespace handover

@@ -42,6 +42,7 @@ void addCamera(tinyxml2::XMLElement* root, const CameraConfig& cam) {
 }  // namespace
 
 std::string lookAtXyAxes(const Eigen::Vector3d& position, const Eigen::Vector3d& target) {
+  if ((target - position).norm() < 1e-9) throw InputError("camera", "target", "must not be the camera's position");
   const Eigen::Vector3d forward = (target - position).normalized();
   Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ());
   if (right.norm() < 1e-6) throw InputError("camera", "target", "must not be straight above or below the camera");

@@ -84,6 +84,7 @@ HandModel loadHandModel(const std::string& path) {
   const YamlReader r = YamlReader::fromFile(path);
   HandModel hand;
   hand.source = path;
+  hand.fingerprint = r.fingerprint();
   hand.palm_half_extents = r.vector3("palm_half_extents", 0.005, 0.1);
   const YamlReader forearm = r.child("forearm");
   forearm.read("length", hand.forearm_length, 0.05, 0.5);

@@ -4,6 +4,7 @@
 // primitives in the palm frame (see HoldingWay for the frame). The scripted human does not yield to the
 // robot, so in MuJoCo the posed hand is one kinematic (mocap) body.
 #include <array>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -36,6 +37,7 @@ struct HandPrimitive {
 struct HandModel {
   static constexpr std::array<const char*, 5> kFingerNames{"thumb", "index", "middle", "ring", "little"};
   std::string source;
+  std::uint64_t fingerprint = 0;  // of the file's text
   Eigen::Vector3d palm_half_extents{0.048, 0.042, 0.014};  // x along the fingers, z the thickness
   double forearm_length = 0.26, forearm_radius = 0.03;
   std::array<FingerModel, 5> fingers;

@@ -16,6 +16,7 @@ HumanBody loadHumanBody(const std::string& path) {
   const YamlReader r = YamlReader::fromFile(path);
   HumanBody body;
   body.source = path;
+  body.fingerprint = r.fingerprint();
   r.read("shoulder", body.shoulder);
   r.read("reach", body.reach, 0.3, 1.0);
   r.read("min_palm_height", body.min_palm_height, 0.0, 0.5);

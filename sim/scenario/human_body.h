@@ -1,5 +1,6 @@
 #pragma once
 // Where the human giver stands and what they can reach (scenes/human/human.yaml), base frame, metres.
+#include <cstdint>
 #include <map>
 #include <string>
 
@@ -9,6 +10,7 @@ namespace handover {
 
 struct HumanBody {
   std::string source;
+  std::uint64_t fingerprint = 0;  // of the file's text
   Eigen::Vector3d shoulder{1.05, 0.0, 0.62};  // the giving arm's shoulder
   double reach = 0.72;                        // shoulder to palm centre with the arm extended
   double min_palm_height = 0.05;              // above the table top

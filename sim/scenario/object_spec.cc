@@ -144,11 +144,13 @@ double ObjectSpec::boundingRadius() const {
   return r;
 }
 
-ObjectSpec loadObjectSpecFile(const std::string& path) {
-  const YamlReader r = YamlReader::fromFile(path);
+namespace {
+
+ObjectSpec readObjectSpec(const YamlReader& r) {
   ObjectSpec spec;
-  spec.source = path;
-  spec.name = std::filesystem::path(path).stem().string();
+  spec.source = r.source();
+  spec.fingerprint = r.fingerprint();
+  spec.name = std::filesystem::path(spec.source).stem().string();
   if (!r.has("mass")) r.fail("mass", "missing");
   r.read("mass", spec.mass, 0.001, 5.0);
   r.read("rgba", spec.rgba, 0, 1);
@@ -162,6 +164,14 @@ ObjectSpec loadObjectSpecFile(const std::string& path) {
   if (spec.holdings.empty()) r.fail("holdings", "an object needs at least one holding way");
   r.finish();
   return spec;
+}
+
+}  // namespace
+
+ObjectSpec loadObjectSpecFile(const std::string& path) { return readObjectSpec(YamlReader::fromFile(path)); }
+
+ObjectSpec loadObjectSpecText(const std::string& yaml, const std::string& source) {
+  return readObjectSpec(YamlReader::fromString(yaml, source));
 }
 
 ObjectSpec loadObjectSpec(const std::string& scenes_dir, const std::string& name) {

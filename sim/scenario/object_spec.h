@@ -3,6 +3,7 @@
 // gripper can grasp, mass, and the named ways a human holds it. No MuJoCo here: the grasp oracle and
 // the scenario checks read the same description that object_mjcf.cc turns into a MuJoCo body.
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,7 @@ struct HoldingWay {
 struct ObjectSpec {
   std::string name;    // file stem
   std::string source;  // file path, for errors
+  std::uint64_t fingerprint = 0;  // of the file's text
   double mass = 0;     // kg, spread over the parts by volume
   std::array<double, 4> rgba{0.7, 0.7, 0.7, 1};
   std::vector<ObjectPart> parts;
@@ -55,6 +57,8 @@ struct ObjectSpec {
 // Loads scenes_dir/objects/NAME.yaml; unknown keys, bad shapes or sizes are InputErrors.
 ObjectSpec loadObjectSpec(const std::string& scenes_dir, const std::string& name);
 ObjectSpec loadObjectSpecFile(const std::string& path);
+// The same from YAML text; `source` names it in errors and gives the object its name (the stem).
+ObjectSpec loadObjectSpecText(const std::string& yaml, const std::string& source);
 // Names of every object file in scenes_dir/objects, sorted.
 std::vector<std::string> objectNames(const std::string& scenes_dir);
 

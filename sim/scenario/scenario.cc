@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "controller/common/fingerprint.h"
 #include "controller/common/input_error.h"
 #include "controller/common/yaml_reader.h"
 
@@ -39,6 +40,8 @@ Scenario readScenario(const YamlReader& r, const std::string& scenes_dir) {
     r.fail("object", "unknown object '" + object + "' (known: " + list + ")");
   }
   s.object = loadObjectSpec(scenes_dir, object);
+  s.fingerprint = fnv1a(fingerprintHex(s.body.fingerprint),
+                        fnv1a(fingerprintHex(s.hand.fingerprint), fnv1a(fingerprintHex(s.object.fingerprint), r.fingerprint())));
   for (const HoldingWay& h : s.object.holdings)
     if (!s.hand.hasGrip(h.grip))
       throw InputError(s.object.source, "holdings." + h.name + ".grip",

@@ -16,6 +16,9 @@ struct Scenario {
   std::string source;  // file path, for errors
   std::string name;    // file stem
   std::string description;
+  // Of the texts of this file, its object, the hand model and the human body: the same fingerprint, the
+  // same scripted human (fingerprint.h).
+  std::uint64_t fingerprint = 0;
 
   ObjectSpec object;
   std::string holding;   // a name in object.holdings

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace handover {
 
@@ -15,6 +17,15 @@ struct OutputError : std::runtime_error {
 };
 
 void writeWhole(const std::filesystem::path& path, const std::string& text);
+
+// Files that belong together (a frame's images and its camera.json): all are written to temporary
+// files first, and renamed only once every one is written, so a failure leaves none of them changed.
+void writeWholeSet(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
+
+// The temporary name writeWhole uses for `path` (same folder and extension: tools that go by the
+// extension, like FFmpeg's muxer, can write to it), and the rename into place with its check.
+std::filesystem::path temporaryPath(const std::filesystem::path& path);
+void renameIntoPlace(const std::filesystem::path& tmp, const std::filesystem::path& path);
 
 // Creates `dir` if needed and checks that a file can be written in it (before any simulation starts).
 void checkWritableDir(const std::filesystem::path& dir);
