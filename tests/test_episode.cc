@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "benchmarks/harness/episode_json.h"
+#include "benchmarks/harness/suite.h"
+#include "controller/common/scenes_dir.h"
 #include "controller/pipeline/methods.h"
 #include "controller/common/input_error.h"
 
@@ -54,11 +56,13 @@ TEST(EpisodeFailures, AWithdrawingHumanGivesTimeout) {
 }
 
 TEST(EpisodeFailures, TheHumanTouchingTheRobotGivesHandContact) {
-  // The human's hand comes to rest where the gripper waits at home: its fingers run into it.
+  // The human's hand sweeps from one side of the gripper waiting at home to the other, through it (both
+  // poses are clear of the robot: a pose inside it is refused when the scenario is checked).
   EpisodeConfig config;
   config.time_limit_s = 8;
   const EpisodeResult r = runEpisode(
-      scenario("object: cracker_box\nholding: bottom\nhand_position: [0.40, 0.0, 0.48]\nseed: 3\n"), "mpc", 1, config);
+      scenario("object: cracker_box\nholding: bottom\nhand_position: [0.40, 0.2, 0.46]\nrest_position: [0.40, -0.2, 0.46]\nseed: 3\n"),
+      "mpc", 1, config);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.failure, "hand_contact") << r.task_log;
   ASSERT_FALSE(r.events.empty());
@@ -87,6 +91,27 @@ TEST(Episode, SameScenarioMethodAndSeedGiveTheSameEpisodeJson) {
   EXPECT_EQ(a, b);
   const std::string c = toJson(runEpisode(s, "mpc", 3, config), false).dump();
   EXPECT_NE(a, c) << "the seed changes the episode";
+}
+
+TEST(Episode, EveryShippedScenarioIsClearOfTheRobotAtHomeAndAPoseInsideItIsRefused) {
+  for (const std::string& path : suiteScenarios("perception", scenesDir()))  // every shipped scenario
+    EXPECT_NO_THROW(checkScenarioClearOfRobot(loadScenario(path, scenesDir()))) << path;
+  const Scenario inside = scenario("object: cracker_box\nholding: bottom\nhand_position: [0.40, 0.0, 0.48]\n");
+  try {
+    checkScenarioClearOfRobot(inside);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "hand_position");
+    EXPECT_NE(e.reason().find("puts the human's hand into panda_"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(runEpisode(inside, "mpc", 1, EpisodeConfig{}), InputError);  // before any simulation
+  const Scenario at_rest = scenario("object: cracker_box\nholding: bottom\nlocation: center\nrest_position: [0.35, 0.0, 0.50]\n");
+  try {
+    checkScenarioClearOfRobot(at_rest);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "rest_position");
+  }
 }
 
 TEST(Episode, UnknownMethodIsAnInputError) {

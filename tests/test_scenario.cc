@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "controller/common/input_error.h"
+#include "sim/scenario/holding_contact.h"
 #include "sim/scenario/scenario.h"
 
 namespace handover {
@@ -131,6 +132,43 @@ TEST(Scenario, ShippedSuitesLoad) {
   EXPECT_EQ(location, 27);
   EXPECT_EQ(rotation, 3);
   std::printf("%d location, %d rotation and %d other scenarios\n", location, rotation, other);
+}
+
+TEST(HoldingWays, EveryShippedHoldingTouchesItsObjectWithThePalmOutsideIt) {
+  const HandModel hand = loadHandModel(kScenes + "/human/hand.yaml");
+  double widest = -1;
+  for (const std::string& name : objectNames(kScenes)) {
+    const ObjectSpec object = loadObjectSpec(kScenes, name);
+    EXPECT_NO_THROW(checkHoldingsOnObject(hand, object)) << name;
+    for (const HoldingWay& h : object.holdings) widest = std::max(widest, holdingContact(hand, object, h).nearest_gap_m);
+  }
+  EXPECT_LT(widest, kMaxHoldingGap);
+  std::printf("widest gap between a shipped holding's hand and its object: %.4f m\n", widest);
+}
+
+TEST(HoldingWays, AHandBesideItsObjectOrWithThePalmInsideItIsRefused) {
+  const HandModel hand = loadHandModel(kScenes + "/human/hand.yaml");
+  const std::string banana = "mass: 0.066\nparts:\n  - {shape: capsule, from: [-0.09, 0, 0], to: [0.09, 0, 0], radius: 0.018}\n"
+                             "holdings:\n  - {name: below, grip: support, contact: CONTACT, palm_normal: [0, 0, 1], "
+                             "fingers: [0, 1, 0], standoff: STANDOFF}\n";
+  auto errorOf = [&](const std::string& contact, const std::string& standoff) -> std::string {
+    std::string text = banana;
+    text.replace(text.find("CONTACT"), 7, contact);
+    text.replace(text.find("STANDOFF"), 8, standoff);
+    try {
+      checkHoldingsOnObject(hand, loadObjectSpecText(text, "objects/bad.yaml"));
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.source(), "objects/bad.yaml");
+      EXPECT_EQ(e.key(), "holdings.below");
+      return e.reason();
+    }
+    return "";
+  };
+  EXPECT_EQ(errorOf("[0, 0, 0]", "0.02"), "");                     // lying on the palm
+  EXPECT_NE(errorOf("[0.37, 0, 0]", "0.02").find("the hand does not touch the object: 0.2"), std::string::npos)
+      << errorOf("[0.37, 0, 0]", "0.02");  // 0.37 m along the banana: 0.28 m beyond its end
+  EXPECT_NE(errorOf("[0, 0, 0.3]", "0.02").find("does not touch"), std::string::npos);  // the palm 0.3 m below
+  EXPECT_NE(errorOf("[0, 0, 0]", "0.0").find("the palm's centre is 0.01"), std::string::npos);  // in the banana
 }
 
 TEST(ObjectSpec, MalformedObjectFilesAreRejected) {

@@ -72,7 +72,30 @@ std::string viewerCameraMjcf() {
          "' fovy='55'/></worldbody></mujoco>";
 }
 
+// The robot's collision spheres at home, base frame, with their links' names.
+void checkClearOfRobotAtHome(const Scenario& scenario, const KinematicChain& chain, const CollisionModel& collision) {
+  std::vector<Pose> frames;
+  chain.forward(pandaHome(), frames);
+  std::vector<Eigen::Vector4d> spheres;
+  std::vector<std::string> links;
+  for (const CollisionModel::Link& link : collision.links)
+    for (int s = link.first; s < link.first + link.count; ++s) {
+      Eigen::Vector4d w;
+      w.head<3>() = frames[link.frame] * Eigen::Vector3d(collision.spheres[s].head<3>());
+      w[3] = collision.spheres[s][3];
+      spheres.push_back(w);
+      links.push_back(link.name);
+    }
+  scenario.checkClearOfRobot(spheres, links);
+}
+
 }  // namespace
+
+void checkScenarioClearOfRobot(const Scenario& scenario) {
+  const std::string scenes = scenesDir();
+  const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenes));
+  checkClearOfRobotAtHome(scenario, chain, CollisionModel::fromYamlFile(collisionSpheresPath(scenes), chain));
+}
 
 EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_name, uint64_t seed,
                          const EpisodeConfig& config, const EpisodeOptions& options) {
@@ -87,6 +110,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   World& world = handover->world();
   const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenes));
   const CollisionModel collision = CollisionModel::fromYamlFile(collisionSpheresPath(scenes), chain);
+  checkClearOfRobotAtHome(scenario, chain, collision);
   SimRobot robot(world, chain);
   robot.configure();
   robot.activate();

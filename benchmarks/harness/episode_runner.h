@@ -72,6 +72,10 @@ struct EpisodeOptions {
   bool measure_segmentation = false;
 };
 
+// Throws InputError (the scenario file, the key) if the scenario's hand or object, at the handover pose
+// or at rest, overlaps the robot standing at home (its collision spheres).
+void checkScenarioClearOfRobot(const Scenario& scenario);
+
 // Throws InputError for an unknown method or bad configuration.
 EpisodeResult runEpisode(const Scenario& scenario, const std::string& method, uint64_t seed,
                          const EpisodeConfig& config, const EpisodeOptions& options = {});

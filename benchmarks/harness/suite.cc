@@ -167,6 +167,7 @@ SuiteReport runSuite(const SuiteOptions& options, const EpisodeConfig& config) {
   for (const std::string& path : suiteScenarios(o.suite, scenes)) {
     scenarios.push_back(loadScenario(path, scenes));
     scenarios.back().checkTimesWithin(config.time_limit_s);  // every scenario checked before any episode
+    checkScenarioClearOfRobot(scenarios.back());
   }
   for (const Scenario& s : scenarios)
     for (const std::string& m : o.methods) configs.push_back({s.source, s.name, m, {}});
