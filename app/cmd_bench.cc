@@ -7,6 +7,7 @@
 #include "app/commands.h"
 #include "benchmarks/harness/perception_suite.h"
 #include "benchmarks/harness/suite.h"
+#include "benchmarks/harness/yardstick_scene.h"
 #include "controller/common/write_file.h"
 #include "controller/pipeline/methods.h"
 #include "sim/mjcf/scene_builder.h"
@@ -66,6 +67,7 @@ Command addBench(CLI::App& app) {
     if (!o->config.empty()) config = loadEpisodeConfig(o->config);
     if (!o->perception.empty()) config.perception = o->perception;
     checkWritableDir(s.out);  // every input checked first; the folder before any episode, not after the first
+    s.yardstick_step_s = measureYardstickStep(0.2);  // for the estimate printed before the suite runs
     if (s.suite == "perception") {
       PerceptionSuiteOptions p;
       p.out = s.out;

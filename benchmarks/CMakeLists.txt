@@ -9,7 +9,7 @@ add_dependencies(handover_version handover_version_file)
 target_include_directories(handover_version PUBLIC ${PROJECT_SOURCE_DIR})
 
 # The harness: episodes (the multi-rate loop, metrics, episode.json) and suites.
-add_library(handover_harness harness/episode_config.cc harness/episode_json.cc harness/episode_perception.cc harness/grasp_trial.cc harness/perceive.cc harness/perception_suite.cc harness/stored_result.cc
+add_library(handover_harness harness/episode_config.cc harness/episode_json.cc harness/episode_perception.cc harness/grasp_trial.cc harness/perceive.cc harness/perception_suite.cc harness/stored_result.cc harness/yardstick_scene.cc harness/suite_estimate.cc
   harness/episode_runner.cc
   harness/motion_metrics.cc harness/progress_line.cc harness/stats.cc harness/suite.cc)
 target_include_directories(handover_harness PUBLIC ${PROJECT_SOURCE_DIR})
@@ -18,12 +18,14 @@ target_link_libraries(handover_harness PUBLIC handover_version handover_oracle h
 
 # The yardstick (BM_RobotScenePhysicsStep) and the report of every benchmark in its units.
 add_library(handover_yardstick micro/yardstick.cc)
-target_link_libraries(handover_yardstick PUBLIC handover_sim benchmark::benchmark)
+target_link_libraries(handover_yardstick PUBLIC handover_harness benchmark::benchmark)
 
 # Micro-benchmarks (Google Benchmark), built to build/bin/; each runs the yardstick and reports ratios.
 foreach(name bench_kinematics bench_physics bench_render bench_mpc)
   add_executable(${name} micro/${name}.cc)
   target_link_libraries(${name} PRIVATE handover_sim handover_mpc handover_motion handover_yardstick)
 endforeach()
-add_executable(bench_perception micro/bench_perception.cc)
-target_link_libraries(bench_perception PRIVATE handover_harness handover_yardstick)
+foreach(name bench_perception bench_episode)
+  add_executable(${name} micro/${name}.cc)
+  target_link_libraries(${name} PRIVATE handover_harness handover_yardstick)
+endforeach()

@@ -3,10 +3,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include "controller/common/input_error.h"
 #include "sim/scenario/holding_contact.h"
 #include "sim/scenario/scenario.h"
+#include "sim/scenario/shape_distance.h"
 
 namespace handover {
 namespace {
@@ -169,6 +171,25 @@ TEST(HoldingWays, AHandBesideItsObjectOrWithThePalmInsideItIsRefused) {
       << errorOf("[0.37, 0, 0]", "0.02");  // 0.37 m along the banana: 0.28 m beyond its end
   EXPECT_NE(errorOf("[0, 0, 0.3]", "0.02").find("does not touch"), std::string::npos);  // the palm 0.3 m below
   EXPECT_NE(errorOf("[0, 0, 0]", "0.0").find("the palm's centre is 0.01"), std::string::npos);  // in the banana
+}
+
+TEST(PosedHand, WithinAgreesWithTheExactDistanceEverywhere) {
+  const HandModel hand = loadHandModel(kScenes + "/human/hand.yaml");
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.25, 0.25);
+  for (const std::string grip : {"wrap", "pinch", "support"}) {
+    const PosedHand shape(hand.posed(grip));
+    int near = 0;
+    for (int i = 0; i < 20000; ++i) {
+      const Eigen::Vector3d p(u(rng), u(rng), u(rng));
+      for (double d : {0.0, 0.015, 0.05}) {
+        const bool exact = handDistance(shape.primitives(), Pose::Identity(), p) < d;
+        ASSERT_EQ(shape.within(p, d), exact) << grip << " at " << p.transpose() << ", d " << d;
+        near += exact;
+      }
+    }
+    EXPECT_GT(near, 500) << "the points reach the hand";
+  }
 }
 
 TEST(ObjectSpec, MalformedObjectFilesAreRejected) {

@@ -17,6 +17,7 @@
 #include "benchmarks/harness/program_version.h"
 #include "benchmarks/harness/progress_line.h"
 #include "benchmarks/harness/stored_result.h"
+#include "benchmarks/harness/suite_estimate.h"
 #include "controller/common/write_file.h"
 #include "controller/common/fingerprint.h"
 #include "controller/pipeline/methods.h"
@@ -205,6 +206,17 @@ SuiteReport runSuite(const SuiteOptions& options, const EpisodeConfig& config) {
     if (version != programVersion())
       std::fprintf(stderr, "resume: %d reused episodes were written by handover %s (this is %s)\n", n, version.c_str(),
                    programVersion());
+  if (o.yardstick_step_s > 0) {
+    std::vector<ConfigurationLeft> left;
+    for (const Config& c : configs) {
+      const int tried = static_cast<int>(c.results.size());
+      const int at_most = c.successes() >= o.successes ? 0 : o.max_trials - tried;
+      left.push_back({std::min(at_most, std::max(0, o.successes - c.successes())), at_most});
+    }
+    std::fprintf(stderr, "[%s] %s\n", o.suite.c_str(),
+                 describe(estimateSuite(left, episodeCost(config.perception), o.jobs, o.yardstick_step_s), o.jobs,
+                          o.yardstick_step_s).c_str());
+  }
 
   std::mutex mutex;
   size_t next = 0;

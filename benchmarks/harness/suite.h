@@ -23,6 +23,7 @@ struct SuiteOptions {
   int jobs = 1;
   std::string out;
   bool progress = true;              // a live line on stderr
+  double yardstick_step_s = 0;       // > 0: print the suite's estimate (suite_estimate.h) before it runs
 };
 
 // The scenario files of a suite, sorted; throws InputError for an unknown suite.

@@ -2,28 +2,17 @@
 
 #include <cstdio>
 
-#include "sim/mjcf/scene_builder.h"
-#include "sim/mujoco/sim_robot.h"
+#include "benchmarks/harness/yardstick_scene.h"
 
 namespace handover {
 
 void robotScenePhysicsStep(benchmark::State& state) {
-  auto world = World::fromXml(buildSceneMjcf({}), "default scene");
-  const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenesDir()));
-  SimRobot robot(*world, chain);
-  robot.configure();
-  robot.activate();
-  RobotState s;
-  JointVelocities cmd;
-  for (auto _ : state) {
-    robot.read(s);
-    robot.write(cmd);
-    world->step();
-  }
+  YardstickScene scene;
+  for (auto _ : state) scene.step();
   // Real-time factor: simulated seconds per wall second = steps/s * timestep.
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["realtime_factor"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * world->timestep(), benchmark::Counter::kIsRate);
+      benchmark::Counter(static_cast<double>(state.iterations()) * scene.timestep(), benchmark::Counter::kIsRate);
 }
 
 void RatioReporter::ReportRuns(const std::vector<Run>& runs) {

@@ -28,17 +28,18 @@ std::vector<GraspCandidate> OracleGraspSource::generate(double /*t: the world's 
   T_object.translation() += config_.position_noise * dp;
   const Eigen::Vector3d rot = config_.rotation_noise * dr;
   if (rot.norm() > 0) T_object.linear() = Eigen::AngleAxisd(rot.norm(), rot.normalized()).toRotationMatrix() * T_object.linear();
-  const Pose T_palm = world_.human().palmPose();
+  const Pose T_palm_world = world_.human().palmPose().inverse();
   const double table_top = 0.0;
   std::vector<GraspCandidate> out;
   for (size_t i = 0; i < grasps_.size(); ++i) {
     const Pose T = T_object * grasps_[i].T_object_tcp;
+    const Pose T_palm_tcp = T_palm_world * T;  // the gripper's points in the palm frame: one transform each
     const Eigen::Vector3d outward = Eigen::Vector3d(T.translation().x(), T.translation().y(), 0).normalized();
     bool ok = T.linear().col(2).dot(outward) >= config_.min_outward_approach;
     for (const Eigen::Vector3d& p_tcp : gripper_points_) {
       if (!ok) break;
-      const Eigen::Vector3d p = T * p_tcp;
-      if (p.z() < table_top + config_.table_clearance || handDistance(hand_, T_palm, p) < config_.hand_clearance) {
+      const double z = T.linear().row(2).dot(p_tcp) + T.translation().z();
+      if (z < table_top + config_.table_clearance || hand_.within(T_palm_tcp * p_tcp, config_.hand_clearance)) {
         ok = false;
         break;
       }

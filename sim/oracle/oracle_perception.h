@@ -11,6 +11,7 @@
 #include "perception/hand_observation.h"
 #include "sim/oracle/antipodal_grasps.h"
 #include "sim/mujoco/handover_world.h"
+#include "sim/scenario/shape_distance.h"
 
 namespace handover {
 
@@ -40,7 +41,7 @@ class OracleGraspSource final : public GraspSource {
   GripperGeometry gripper_;
   std::vector<ObjectGrasp> grasps_;
   std::vector<Eigen::Vector3d> gripper_points_;
-  std::vector<HandPrimitive> hand_;
+  PosedHand hand_;
   std::mt19937_64 rng_;
 };
 

@@ -1,10 +1,22 @@
 #include "sim/scenario/shape_distance.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "controller/geometry/primitive_distance.h"
 
 namespace handover {
+
+namespace {
+
+double primitiveDistance(const HandPrimitive& h, const Eigen::Vector3d& p) {
+  if (!h.is_box) return geometry::capsuleDistance(h.from, h.to, h.radius, p);
+  Pose T = Pose::Identity();
+  T.translation() = h.centre;
+  return geometry::boxDistance(T, h.half_extents, p);
+}
+
+}  // namespace
 
 double objectDistance(const ObjectSpec& object, const Pose& T_world_object, const Eigen::Vector3d& p_world) {
   const Eigen::Vector3d p = T_world_object.inverse() * p_world;
@@ -30,12 +42,34 @@ double objectDistance(const ObjectSpec& object, const Pose& T_world_object, cons
 double handDistance(const std::vector<HandPrimitive>& hand, const Pose& T_world_palm, const Eigen::Vector3d& p_world) {
   const Eigen::Vector3d p = T_world_palm.inverse() * p_world;
   double best = std::numeric_limits<double>::infinity();
-  for (const HandPrimitive& h : hand) {
-    Pose T = Pose::Identity();
-    T.translation() = h.centre;
-    best = std::min(best, h.is_box ? geometry::boxDistance(T, h.half_extents, p) : geometry::capsuleDistance(h.from, h.to, h.radius, p));
-  }
+  for (const HandPrimitive& h : hand) best = std::min(best, primitiveDistance(h, p));
   return best;
+}
+
+PosedHand::PosedHand(std::vector<HandPrimitive> primitives) : primitives_(std::move(primitives)) {
+  for (const HandPrimitive& h : primitives_) {
+    Eigen::Vector4d b;
+    if (h.is_box) {
+      b.head<3>() = h.centre;
+      b[3] = h.half_extents.norm();
+    } else {
+      b.head<3>() = 0.5 * (h.from + h.to);
+      b[3] = 0.5 * (h.to - h.from).norm() + h.radius;
+    }
+    bounds_.push_back(b);
+  }
+  for (const Eigen::Vector4d& b : bounds_) whole_.head<3>() += b.head<3>() / static_cast<double>(bounds_.size());
+  for (const Eigen::Vector4d& b : bounds_) whole_[3] = std::max(whole_[3], (b.head<3>() - whole_.head<3>()).norm() + b[3]);
+}
+
+bool PosedHand::within(const Eigen::Vector3d& p, double d) const {
+  if ((p - whole_.head<3>()).norm() - whole_[3] >= d) return false;  // most points: far from the whole hand
+  for (size_t i = 0; i < primitives_.size(); ++i) {
+    // Outside the bounding sphere by d or more: the primitive, inside it, is at least as far.
+    if ((p - bounds_[i].head<3>()).norm() - bounds_[i][3] >= d) continue;
+    if (primitiveDistance(primitives_[i], p) < d) return true;
+  }
+  return false;
 }
 
 }  // namespace handover

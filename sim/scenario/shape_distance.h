@@ -12,4 +12,20 @@ double objectDistance(const ObjectSpec& object, const Pose& T_world_object, cons
 // Smallest signed distance from p (world) to the hand primitives posed at T_world_palm.
 double handDistance(const std::vector<HandPrimitive>& hand, const Pose& T_world_palm, const Eigen::Vector3d& p);
 
+// The posed hand with a bounding sphere per primitive: "is this point within d of the hand?" for many
+// points (the oracle's grasp filter: every gripper point of every grasp, five times a second) computes
+// the exact distance only to the primitives whose sphere comes within d.
+class PosedHand {
+ public:
+  explicit PosedHand(std::vector<HandPrimitive> primitives);
+  // p in the palm frame; the same answer as handDistance(...) < d.
+  bool within(const Eigen::Vector3d& p_palm, double d) const;
+  const std::vector<HandPrimitive>& primitives() const { return primitives_; }
+
+ private:
+  std::vector<HandPrimitive> primitives_;
+  std::vector<Eigen::Vector4d> bounds_;  // centre (palm frame), radius
+  Eigen::Vector4d whole_ = Eigen::Vector4d::Zero();  // one sphere around all of them
+};
+
 }  // namespace handover
