@@ -270,7 +270,7 @@ TEST(Cli, BenchResumesWithoutRedoingFinishedEpisodes) {
   // Another configuration in the same folder: refused before any episode, naming the folder.
   r = run(args + " --perception oracle");
   EXPECT_EQ(r.code, 2) << r.out;
-  EXPECT_NE(r.out.find(dir.string() + ": holds episodes of another configuration"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(dir.string() + ": holds results of another configuration"), std::string::npos) << r.out;
   std::ifstream in((dir / "summary.csv").string());
   std::string header, row;
   std::getline(in, header);

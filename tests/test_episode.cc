@@ -96,22 +96,21 @@ TEST(Episode, SameScenarioMethodAndSeedGiveTheSameEpisodeJson) {
 TEST(Episode, EveryShippedScenarioIsClearOfTheRobotAtHomeAndAPoseInsideItIsRefused) {
   for (const std::string& path : suiteScenarios("perception", scenesDir()))  // every shipped scenario
     EXPECT_NO_THROW(checkScenarioClearOfRobot(loadScenario(path, scenesDir()))) << path;
+  auto refusal = [](const Scenario& s) -> std::pair<std::string, std::string> {  // key, reason
+    try {
+      checkScenarioClearOfRobot(s);
+    } catch (const InputError& e) {
+      return {e.key(), e.reason()};
+    }
+    return {"", "accepted"};
+  };
   const Scenario inside = scenario("object: cracker_box\nholding: bottom\nhand_position: [0.40, 0.0, 0.48]\n");
-  try {
-    checkScenarioClearOfRobot(inside);
-    FAIL() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "hand_position");
-    EXPECT_NE(e.reason().find("puts the human's hand into panda_"), std::string::npos) << e.what();
-  }
+  const auto [key, reason] = refusal(inside);
+  EXPECT_EQ(key, "hand_position");
+  EXPECT_NE(reason.find("puts the human's hand into panda_"), std::string::npos) << reason;
   EXPECT_THROW(runEpisode(inside, "mpc", 1, EpisodeConfig{}), InputError);  // before any simulation
-  const Scenario at_rest = scenario("object: cracker_box\nholding: bottom\nlocation: center\nrest_position: [0.35, 0.0, 0.50]\n");
-  try {
-    checkScenarioClearOfRobot(at_rest);
-    FAIL() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "rest_position");
-  }
+  EXPECT_EQ(refusal(scenario("object: cracker_box\nholding: bottom\nlocation: center\nrest_position: [0.35, 0.0, 0.50]\n")).first,
+            "rest_position");
 }
 
 TEST(Episode, UnknownMethodIsAnInputError) {

@@ -183,15 +183,9 @@ PerceptionSuiteReport runPerceptionSuite(const PerceptionSuiteOptions& o, const 
     if (!fs::exists(p)) continue;
     const ResultIdentity expected{{{"/scenario", scenarios[i].name}, {"/episode/method", o.method}}, fingerprint,
                                   fingerprintHex(scenarios[i].fingerprint)};
-    StoredResult stored = readStoredResult(p, rowRequiredKeys(), expected);
-    if (stored.verdict == StoredResult::Verdict::other_configuration)
-      throw InputError(o.out, "", "holds results of another configuration (" + p.string() + ": " + stored.reason +
-                                      "); give another --out, or remove the folder to start again");
-    if (stored.verdict == StoredResult::Verdict::redo) {
-      std::fprintf(stderr, "resume: redoing %s: %s\n", p.string().c_str(), stored.reason.c_str());
-      continue;
-    }
-    rows[i] = std::move(stored.json);
+    std::optional<nlohmann::json> stored = resumable(p, rowRequiredKeys(), expected, o.out);
+    if (!stored) continue;
+    rows[i] = std::move(*stored);
     done[i] = true;
     ++report.scenarios_reused;
   }

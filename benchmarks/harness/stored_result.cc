@@ -1,7 +1,10 @@
 #include "benchmarks/harness/stored_result.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+
+#include "controller/common/input_error.h"
 
 namespace handover {
 namespace {
@@ -84,6 +87,19 @@ StoredResult readStoredResult(const std::filesystem::path& path, const std::vect
   }
   out.verdict = StoredResult::Verdict::reuse;
   return out;
+}
+
+std::optional<nlohmann::json> resumable(const std::filesystem::path& path, const std::vector<RequiredKey>& keys,
+                                        const ResultIdentity& expected, const std::string& folder) {
+  StoredResult stored = readStoredResult(path, keys, expected);
+  if (stored.verdict == StoredResult::Verdict::other_configuration)
+    throw InputError(folder, "", "holds results of another configuration (" + path.string() + ": " + stored.reason +
+                                     "); give another --out, or remove the folder to start again");
+  if (stored.verdict == StoredResult::Verdict::redo) {
+    std::fprintf(stderr, "resume: redoing %s: %s\n", path.string().c_str(), stored.reason.c_str());
+    return std::nullopt;
+  }
+  return std::move(stored.json);
 }
 
 double numberOrNan(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : NAN; }

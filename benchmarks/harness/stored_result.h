@@ -4,6 +4,7 @@
 // produced from the same configuration and scenario files. Anything else is redone, or refused.
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,6 +41,12 @@ std::string schemaError(const nlohmann::json& j, const std::vector<RequiredKey>&
 
 StoredResult readStoredResult(const std::filesystem::path& path, const std::vector<RequiredKey>& keys,
                               const ResultIdentity& expected);
+
+// For a suite resuming in `folder`: the stored result to reuse; nullopt, with "resume: redoing FILE:
+// reason" on stderr, for one to run again; InputError naming the folder (exit 2) for a result of another
+// configuration.
+std::optional<nlohmann::json> resumable(const std::filesystem::path& path, const std::vector<RequiredKey>& keys,
+                                        const ResultIdentity& expected, const std::string& folder);
 
 // A number as written by nlohmann::json: NaN and infinities were written as null.
 double numberOrNan(const nlohmann::json& j);

@@ -187,17 +187,13 @@ SuiteReport runSuite(const SuiteOptions& options, const EpisodeConfig& config) {
       if (!fs::exists(p)) break;
       ResultIdentity expected = identity;
       expected.fields.push_back({"/seed", seed});
-      StoredResult stored = readStoredResult(p, episodeRequiredKeys(), expected);
-      if (stored.verdict == StoredResult::Verdict::other_configuration)
-        throw InputError(o.out, "", "holds episodes of another configuration (" + p.string() + ": " + stored.reason +
-                                        "); give another --out, or remove the folder to start again");
-      if (stored.verdict == StoredResult::Verdict::redo) {
-        std::fprintf(stderr, "resume: redoing %s: %s\n", p.string().c_str(), stored.reason.c_str());
+      std::optional<nlohmann::json> stored = resumable(p, episodeRequiredKeys(), expected, o.out);
+      if (!stored) {
         ++report.episodes_redone;
         break;
       }
-      ++reused_versions[stored.json["version"].get<std::string>()];
-      c.results.push_back(std::move(stored.json));
+      ++reused_versions[(*stored)["version"].get<std::string>()];
+      c.results.push_back(std::move(*stored));
       ++report.episodes_reused;
     }
   }
