@@ -67,7 +67,6 @@ Command addBench(CLI::App& app) {
     if (!o->config.empty()) config = loadEpisodeConfig(o->config);
     if (!o->perception.empty()) config.perception = o->perception;
     checkWritableDir(s.out);  // every input checked first; the folder before any episode, not after the first
-    s.yardstick_step_s = measureYardstickStep(0.2);  // for the estimate printed before the suite runs
     if (s.suite == "perception") {
       PerceptionSuiteOptions p;
       p.out = s.out;
@@ -79,6 +78,7 @@ Command addBench(CLI::App& app) {
                 << "/summary.md, summary.csv\n";
       return 0;
     }
+    s.yardstick_step_s = measureYardstickStep(0.2);  // for the estimate printed before the suite runs
     const SuiteReport r = runSuite(s, config);
     std::cout << s.suite << ": " << r.episodes_run << " episodes run, " << r.episodes_reused << " reused; " << s.out
               << "/summary.md, summary.csv, configurations.csv";

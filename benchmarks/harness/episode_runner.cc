@@ -77,15 +77,10 @@ void checkClearOfRobotAtHome(const Scenario& scenario, const KinematicChain& cha
   std::vector<Pose> frames;
   chain.forward(pandaHome(), frames);
   std::vector<Eigen::Vector4d> spheres;
-  std::vector<std::string> links;
+  collision.place(frames, spheres);
+  std::vector<std::string> links(spheres.size());
   for (const CollisionModel::Link& link : collision.links)
-    for (int s = link.first; s < link.first + link.count; ++s) {
-      Eigen::Vector4d w;
-      w.head<3>() = frames[link.frame] * Eigen::Vector3d(collision.spheres[s].head<3>());
-      w[3] = collision.spheres[s][3];
-      spheres.push_back(w);
-      links.push_back(link.name);
-    }
+    for (int s = link.first; s < link.first + link.count; ++s) links[s] = link.name;
   scenario.checkClearOfRobot(spheres, links);
 }
 
@@ -150,11 +145,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   std::vector<Eigen::Vector4d> robot_spheres(collision.spheres.size());  // base frame centre, radius
   auto updateRobotSpheres = [&](const Vec7& q) {
     chain.forward(q, frames);
-    for (const CollisionModel::Link& link : collision.links)
-      for (int s = link.first; s < link.first + link.count; ++s) {
-        robot_spheres[s].head<3>() = frames[link.frame] * Eigen::Vector3d(collision.spheres[s].head<3>());
-        robot_spheres[s][3] = collision.spheres[s][3];
-      }
+    collision.place(frames, robot_spheres);
   };
   MotionMetrics motion;
   double min_hand_distance = std::numeric_limits<double>::infinity();

@@ -74,4 +74,13 @@ CollisionModel CollisionModel::fromYamlFile(const std::string& path, const Kinem
   return model;
 }
 
+void CollisionModel::place(const std::vector<Pose>& frames, std::vector<Eigen::Vector4d>& out) const {
+  out.resize(spheres.size());
+  for (const Link& link : links)
+    for (int s = link.first; s < link.first + link.count; ++s) {
+      out[s].head<3>() = frames[link.frame] * Eigen::Vector3d(spheres[s].head<3>());
+      out[s][3] = spheres[s][3];
+    }
+}
+
 }  // namespace handover

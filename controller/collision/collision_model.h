@@ -25,6 +25,10 @@ struct CollisionModel {
 
   // Reads scenes/panda/collision_spheres.yaml; link names must be on `chain`.
   static CollisionModel fromYamlFile(const std::string& path, const KinematicChain& chain);
+
+  // Every sphere in the base frame (centre, radius), from the chain's frames (KinematicChain::forward);
+  // `out` is resized to spheres.size().
+  void place(const std::vector<Pose>& frames, std::vector<Eigen::Vector4d>& out) const;
 };
 
 }  // namespace handover

@@ -18,7 +18,6 @@ HoldingContact holdingContact(const HandModel& hand, const ObjectSpec& object, c
   auto sample = [&](const HandPrimitive& h, const Eigen::Vector3d& p, double radius) {
     const double gap = objectDistance(object, T_palm_object, p) - radius;
     if (gap < c.nearest_gap_m) c.nearest_gap_m = gap, c.nearest = h.name;
-    if (-gap > c.deepest_m) c.deepest_m = -gap, c.deepest = h.name;
   };
   constexpr int kSteps = 8;
   for (const HandPrimitive& h : hand.posed(holding.grip)) {

@@ -1,8 +1,8 @@
 #pragma once
 // How a holding way puts the hand on its object: the gap between the posed hand (palm box, finger and
 // forearm capsules) and the object's parts, from points sampled over the hand's surface. A holding way
-// whose hand does not touch its object (the object would float beside the hand) or sinks deep into it
-// is a mistake of the object file, not a test of the robot.
+// whose hand does not touch its object (the object would float beside the hand) or holds it with the
+// palm inside it is a mistake of the object file, not a test of the robot.
 #include <string>
 
 #include "sim/scenario/hand_model.h"
@@ -13,8 +13,6 @@ namespace handover {
 struct HoldingContact {
   double nearest_gap_m = 0;  // smallest gap between the hand's surface and the object (< 0: inside it)
   std::string nearest;       // the hand primitive there
-  double deepest_m = 0;      // the deepest a sampled hand point sinks into the object (>= 0)
-  std::string deepest;
 };
 
 HoldingContact holdingContact(const HandModel& hand, const ObjectSpec& object, const HoldingWay& holding);
