@@ -59,15 +59,25 @@ TEST(ReleaseRule, HumanLetsGoAfterBothFingersHeldTheObjectFor100ms) {
   EXPECT_TRUE(rig.handover->human().holding()) << "the open gripper around the box is no reason to let go";
   EXPECT_FALSE(monitor.robotTouchesObject());
   ASSERT_TRUE(rig.robot->grasp(0.06, 0.1, 40));
-  double both_since = -1;
+  // The pads may bounce off the box once on impact: the rule counts the last uninterrupted hold.
+  double first_both = -1, both_since = -1, previous = 0;
+  int holds = 0;
   for (int i = 0; i < 1500 && rig.handover->human().holding(); ++i) {
     rig.step();
-    if (both_since < 0 && monitor.bothFingersDuration() > 0) both_since = rig.world().time() - rig.world().timestep();
+    const double both = monitor.bothFingersDuration();
+    if (both > 0 && previous == 0) {
+      both_since = rig.world().time() - rig.world().timestep();
+      if (first_both < 0) first_both = both_since;
+      ++holds;
+    }
+    previous = both;
   }
-  ASSERT_GT(both_since, 0.3) << "the fingers never closed on the box";
+  ASSERT_GT(first_both, 0.3) << "the fingers never closed on the box";
   const HandoverEvent* released = monitor.first(HandoverEventType::kHumanReleased);
   ASSERT_NE(released, nullptr);
   EXPECT_NEAR(released->time - both_since, 0.1, 0.0025);
+  EXPECT_LE(holds, 2) << "the pads chatter on the box";
+  EXPECT_LT(released->time - first_both, 0.2);
   const double z_at_release = rig.handover->objectPose().translation().z();
   rig.run(2.0);
   EXPECT_TRUE(monitor.heldByRobot());
@@ -75,8 +85,8 @@ TEST(ReleaseRule, HumanLetsGoAfterBothFingersHeldTheObjectFor100ms) {
   EXPECT_TRUE(rig.robot->readOnce().is_grasped);
   EXPECT_LT(std::abs(rig.handover->objectPose().translation().z() - z_at_release), 0.005);
   EXPECT_TRUE(monitor.contacts().empty()) << "the gripper touched the human";
-  std::printf("both fingers from %.3f s, released at %.3f s; box moved %.2f mm after release\n", both_since,
-              released->time, 1000 * std::abs(rig.handover->objectPose().translation().z() - z_at_release));
+  std::printf("both fingers from %.3f s (%d holds, the last from %.3f s), released at %.3f s; box moved %.2f mm "
+              "after release\n", first_both, holds, both_since, released->time, 1000 * std::abs(rig.handover->objectPose().translation().z() - z_at_release));
 }
 
 // With push on, the first robot-object contact starts the human pushing the object into the gripper,

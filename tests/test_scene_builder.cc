@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "controller/common/input_error.h"
+#include "sim/mjcf/panda_hardware.h"
 #include "sim/mjcf/scene_builder.h"
 #include "sim/mujoco/scene_obstacles.h"
 #include "sim/mujoco/world.h"
@@ -42,6 +43,10 @@ TEST(SceneBuilder, DefaultSceneHasThePandaHardwareAt1kHz) {
   EXPECT_DOUBLE_EQ(m->jnt_range[2 * j4 + 1], -0.0698);
   const int servo5 = world->id(mjOBJ_ACTUATOR, "servo5");
   EXPECT_DOUBLE_EQ(m->actuator_forcerange[2 * servo5 + 1], 12.0);
+  // The servo's velocity gain is the joint's damping, which Euler integrates implicitly.
+  EXPECT_EQ(m->opt.integrator, mjINT_EULER);
+  EXPECT_DOUBLE_EQ(m->dof_damping[m->jnt_dofadr[world->id(mjOBJ_JOINT, "panda_joint5")]], PandaServoGains().kv[4]);
+  EXPECT_DOUBLE_EQ(m->actuator_biasprm[servo5 * mjNBIAS + 2], 0.0);
 }
 
 TEST(SceneBuilder, ExtraFragmentsAreMerged) {

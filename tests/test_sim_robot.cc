@@ -95,6 +95,29 @@ TEST_F(SimRobotTest, TracksASmoothJointVelocityProfile) {
   std::printf("tracking: max |q - q_d| = %.2e rad, max |dq - dq_cmd| = %.2e rad/s\n", max_q_err, max_dq_err);
 }
 
+// The effort limit bounds the servo's whole torque, its velocity term (the joint's damping) included: a
+// 30 Nm push on the wrist (limit 12 Nm) turns it, the servo pushing back at its limit and no more. In the
+// push's first millisecond the servo is not yet saturated and its damping (implicit) answers within the step.
+TEST_F(SimRobotTest, ServoTorqueStaysWithinTheEffortLimitDampingIncluded) {
+  hold(0.1);
+  robot_->read(state_);
+  const double q7 = state_.q[6], limit = chain_.limits().tau_max[6];
+  const int dof7 = world_->model()->jnt_dofadr[world_->id(mjOBJ_JOINT, chain_.jointNames()[6])];
+  world_->data()->qfrc_applied[dof7] = 30.0;
+  cycle(JointVelocities{});
+  double low = 1e9, high = 0;
+  for (int i = 1; i < 100; ++i) {
+    cycle(JointVelocities{});
+    robot_->read(state_);
+    low = std::min(low, std::abs(state_.tau_J[6]));
+    high = std::max(high, std::abs(state_.tau_J[6]));
+  }
+  world_->data()->qfrc_applied[dof7] = 0.0;
+  EXPECT_NEAR(low, limit, 1e-6) << "tau_J: the motor's torque";
+  EXPECT_NEAR(high, limit, 1e-6);
+  EXPECT_GT(state_.q[6] - q7, 0.5) << "the push overcomes the servo";
+}
+
 TEST_F(SimRobotTest, RejectedCommandsNeverReachTheActuators) {
   hold(0.1);
   robot_->read(state_);

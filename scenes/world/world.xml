@@ -8,7 +8,7 @@
 <mujoco model="handover_world">
   <compiler angle="radian" autolimits="true" inertiafromgeom="auto"/>
   <!-- noslip: without it a pinched object creeps out of the grasp at about 1 mm/s (soft friction). -->
-  <option timestep="0.001" integrator="implicit" cone="elliptic" gravity="0 0 -9.81" noslip_iterations="4"/>
+  <option timestep="0.001" integrator="Euler" cone="elliptic" gravity="0 0 -9.81" noslip_iterations="4"/>
   <visual>
     <global offwidth="1280" offheight="720"/>
     <quality shadowsize="2048" offsamples="0" numslices="16" numstacks="8"/>

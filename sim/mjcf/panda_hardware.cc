@@ -29,13 +29,19 @@ void addPandaHardware(tinyxml2::XMLDocument& doc, const JointLimits& limits,
   tinyxml2::XMLElement* actuators = mjcf::section(root, "actuator");
   const auto servos = servoActuators();
   for (int i = 0; i < kDof; ++i) {
-    required(root, "joint", joint_names[i])->SetAttribute("armature", mjcf::num(g.armature).c_str());
+    tinyxml2::XMLElement* joint = required(root, "joint", joint_names[i]);
+    joint->SetAttribute("armature", mjcf::num(g.armature).c_str());
+    // The servo's velocity gain joins the joint's damping: Euler integrates damping implicitly.
+    joint->SetAttribute("damping", mjcf::num(joint->DoubleAttribute("damping") + g.kv[i]).c_str());
     tinyxml2::XMLElement* a = actuators->InsertNewChildElement("general");
     a->SetAttribute("name", servos[i]);
     a->SetAttribute("joint", joint_names[i].c_str());
     a->SetAttribute("gainprm", "1");
     a->SetAttribute("biastype", "affine");
-    a->SetAttribute("biasprm", ("0 " + mjcf::num(-g.kp[i]) + " " + mjcf::num(-g.kv[i])).c_str());
+    a->SetAttribute("biasprm", ("0 " + mjcf::num(-g.kp[i]) + " 0").c_str());
+    // The effort limit bounds the servo's whole torque, damping included: SimRobot clamps it, so MuJoCo
+    // keeps the range for reference only.
+    a->SetAttribute("forcelimited", "false");
     a->SetAttribute("forcerange", (mjcf::num(-limits.tau_max[i]) + " " + mjcf::num(limits.tau_max[i])).c_str());
   }
   addPandaGripperHardware(doc, g);
@@ -49,7 +55,9 @@ void addPandaGripperHardware(tinyxml2::XMLDocument& doc, const PandaServoGains& 
   tinyxml2::XMLElement* tendon = mjcf::section(root, "tendon")->InsertNewChildElement("fixed");
   tendon->SetAttribute("name", kWidthTendon);
   for (const char* j : {kFingerJoint1, kFingerJoint2}) {
-    required(root, "joint", j);
+    // The drive's velocity gain on the width, as finger damping (twice the gain: the mimic moves both).
+    tinyxml2::XMLElement* joint = required(root, "joint", j);
+    joint->SetAttribute("damping", mjcf::num(joint->DoubleAttribute("damping") + 2 * g.gripper_kv).c_str());
     tinyxml2::XMLElement* e = tendon->InsertNewChildElement("joint");
     e->SetAttribute("joint", j);
     e->SetAttribute("coef", 1);
@@ -59,7 +67,7 @@ void addPandaGripperHardware(tinyxml2::XMLDocument& doc, const PandaServoGains& 
   grip->SetAttribute("tendon", kWidthTendon);
   grip->SetAttribute("gainprm", mjcf::num(g.gripper_kp).c_str());
   grip->SetAttribute("biastype", "affine");
-  grip->SetAttribute("biasprm", ("0 " + mjcf::num(-g.gripper_kp) + " " + mjcf::num(-g.gripper_kv)).c_str());
+  grip->SetAttribute("biasprm", ("0 " + mjcf::num(-g.gripper_kp) + " 0").c_str());
   grip->SetAttribute("forcerange", "-100 100");  // SimRobot narrows it to the commanded grasp force
 
   // Finger pads: high friction with torsional friction, so a pinched object neither slides nor spins.

@@ -22,8 +22,10 @@ struct PandaServoGains {
   double finger_solref_timeconst = 0.004;  // s, contact time constant of the pads (>= 2 timesteps)
 };
 
-// `doc` already holds the converted robot (appendUrdfRobot). Joint servos are single actuators whose force
-// is ctrl - kp q - kv dq, clamped to the effort limit, so SimRobot sets ctrl = kp q_d + kv dq_d + gravity.
+// `doc` already holds the converted robot (appendUrdfRobot). A joint servo is an actuator of force
+// ctrl - kp q and the joint's damping kv (the physics integrates damping implicitly, so Euler is stable
+// with these gains at 1 kHz); SimRobot sets ctrl = kp q_d + kv dq_d + gravity and clamps the sum to the
+// effort limit. The gripper drive likewise: kp on the width, kv as the fingers' damping.
 void addPandaHardware(tinyxml2::XMLDocument& doc, const JointLimits& limits,
                       const std::array<std::string, kDof>& joint_names, const PandaServoGains& gains);
 // The hand's part of it alone (gripper drive, pad friction, F/T and TCP sites), for a hand without the arm.

@@ -18,7 +18,9 @@ SimRobot::SimRobot(World& world, const KinematicChain& chain, const SimRobotConf
     dof_adr_[i] = m->jnt_dofadr[j];
     servo_[i] = world.id(mjOBJ_ACTUATOR, servos[i]);
     kp_[i] = -m->actuator_biasprm[servo_[i] * mjNBIAS + 1];
-    kv_[i] = -m->actuator_biasprm[servo_[i] * mjNBIAS + 2];
+    kv_[i] = m->dof_damping[dof_adr_[i]];
+    tau_min_[i] = m->actuator_forcerange[2 * servo_[i]];
+    tau_max_[i] = m->actuator_forcerange[2 * servo_[i] + 1];
   }
   finger_qpos_[0] = m->jnt_qposadr[world.id(mjOBJ_JOINT, panda::kFingerJoint1)];
   finger_qpos_[1] = m->jnt_qposadr[world.id(mjOBJ_JOINT, panda::kFingerJoint2)];
@@ -53,8 +55,17 @@ void SimRobot::applySetpoint(const Vec7& q_d, const Vec7& dq_d) {
 
 void SimRobot::firmwareStep() {
   mjData* d = world_.data();
-  for (int i = 0; i < kDof; ++i)
-    d->ctrl[servo_[i]] = kp_[i] * q_set_[i] + kv_[i] * dq_set_[i] + d->qfrc_bias[dof_adr_[i]];
+  mjModel* m = world_.model();
+  for (int i = 0; i < kDof; ++i) {
+    const double q = d->qpos[qpos_adr_[i]], dq = d->qvel[dof_adr_[i]];
+    const double tau = kp_[i] * (q_set_[i] - q) + kv_[i] * (dq_set_[i] - dq) + d->qfrc_bias[dof_adr_[i]];
+    const double clamped = std::clamp(tau, tau_min_[i], tau_max_[i]);
+    // The actuator adds -kp q, the joint's damping -kv dq: the sum is the servo torque. A saturated motor
+    // adds no damping, so for that step the joint has none and the torque is exactly the limit.
+    const double damping = clamped == tau ? kv_[i] : 0.0;
+    m->dof_damping[dof_adr_[i]] = damping;
+    d->ctrl[servo_[i]] = clamped + kp_[i] * q + damping * dq;
+  }
   gripperStep();
 }
 
@@ -157,7 +168,8 @@ void SimRobot::measure(RobotState& s) {
   for (int i = 0; i < kDof; ++i) {
     s.q[i] = d->qpos[qpos_adr_[i]];
     s.dq[i] = d->qvel[dof_adr_[i]];
-    s.tau_J[i] = d->actuator_force[servo_[i]];
+    // The motor's torque, its damping included (at the end of the step: Euler's damping is implicit).
+    s.tau_J[i] = d->actuator_force[servo_[i]] - m->dof_damping[dof_adr_[i]] * s.dq[i];
   }
   s.O_T_EE = chain_.tipPose(s.q);  // from the robot's own model, as a real driver computes it
   s.time = d->time;

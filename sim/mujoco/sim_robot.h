@@ -55,7 +55,7 @@ class SimRobot final : public RobotHardware, public Gripper {
   const KinematicChain& chain_;
   SimRobotConfig config_;
   std::array<int, kDof> qpos_adr_{}, dof_adr_{}, servo_{};
-  Vec7 kp_, kv_;
+  Vec7 kp_, kv_, tau_min_, tau_max_;
   int finger_qpos_[2]{}, width_tendon_, gripper_actuator_, tcp_site_, ft_site_, hand_body_;
   int force_adr_, torque_adr_;
   Vec7 q_set_, dq_set_;
