@@ -10,7 +10,7 @@ add_library(handover_mjcf mjcf/mjcf_xml.cc mjcf/urdf_to_mjcf.cc mjcf/panda_hardw
 target_link_libraries(handover_mjcf PUBLIC handover_scenario handover_kinematics PkgConfig::TINYXML2)
 
 # The MuJoCo world: stepping, SimRobot, the off-screen camera, the scripted human, the monitor.
-add_library(handover_sim mujoco/world.cc mujoco/sim_robot.cc mujoco/rgbd_camera.cc mujoco/osmesa_context.cc mujoco/ground_truth_masks.cc
+add_library(handover_sim mujoco/world.cc mujoco/contact_midphase.cc mujoco/sim_robot.cc mujoco/rgbd_camera.cc mujoco/osmesa_context.cc mujoco/ground_truth_masks.cc
   mujoco/handover_world.cc mujoco/handover_monitor.cc mujoco/scripted_human.cc mujoco/scene_obstacles.cc)
 target_link_libraries(handover_sim PUBLIC handover_mjcf handover_robot handover_perception handover_mpc mujoco::mujoco
   PRIVATE PkgConfig::OSMESA)

@@ -9,6 +9,7 @@ namespace handover {
 
 YardstickScene::YardstickScene() {
   world_ = World::fromXml(buildSceneMjcf({}), "default scene");
+  world_->setContactMidphase(false);
   mjOption& opt = world_->model()->opt;  // the options the unit was defined with (December 2026)
   opt.timestep = 0.001;
   opt.integrator = mjINT_IMPLICIT;

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "controller/common/input_error.h"
+#include "sim/mujoco/contact_midphase.h"
 
 namespace handover {
 
@@ -22,16 +23,20 @@ std::unique_ptr<World> World::fromXml(const std::string& mjcf, const std::string
   return std::unique_ptr<World>(new World(m, source_name));
 }
 
-World::World(mjModel* m, std::string source) : m_(m), d_(mj_makeData(m)), source_(std::move(source)) {
-  mj_forward(m_, d_);
-}
+World::World(mjModel* m, std::string source) : m_(m), d_(mj_makeData(m)), source_(std::move(source)) { forward(); }
 
 World::~World() {
   mj_deleteData(d_);
   mj_deleteModel(m_);
 }
 
+void World::forward() {
+  enableContactMidphase(midphase_ ? m_ : nullptr);
+  mj_forward(m_, d_);
+}
+
 void World::step() {
+  enableContactMidphase(midphase_ ? m_ : nullptr);
   mj_step1(m_, d_);
   for (auto& hook : hooks_) hook();
   mj_step2(m_, d_);

@@ -30,7 +30,10 @@ class World {
   // Observers run after each step, when contacts and their forces are consistent (monitors, recorders).
   void addObserver(std::function<void()> observer) { observers_.push_back(std::move(observer)); }
   void step();
-  void forward() { mj_forward(m_, d_); }
+  void forward();
+  // The box midphase (contact_midphase.h), on by default: the same contacts, found faster. The yardstick
+  // scene turns it off so that its unit stays the one measured before it.
+  void setContactMidphase(bool on) { midphase_ = on; }
 
   // Id of a named element; throws InputError if there is none.
   int id(mjtObj type, const std::string& name) const;
@@ -40,6 +43,7 @@ class World {
   mjModel* m_;
   mjData* d_;
   std::string source_;
+  bool midphase_ = true;
   std::vector<std::function<void()>> hooks_, observers_;
 };
 
