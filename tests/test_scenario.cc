@@ -192,6 +192,33 @@ TEST(PosedHand, WithinAgreesWithTheExactDistanceEverywhere) {
   }
 }
 
+// The oracle's per-grasp shortcut: for points inside a ball, the primitives near() leaves out change no
+// answer, and a ball near() clears entirely holds no point within d.
+TEST(PosedHand, BallMaskChangesNoAnswerForPointsInTheBall) {
+  const HandModel hand = loadHandModel(kScenes + "/human/hand.yaml");
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.3, 0.3), unit(-1, 1), radius(0.02, 0.12);
+  for (const std::string grip : {"wrap", "pinch", "support"}) {
+    const PosedHand shape(hand.posed(grip));
+    int cleared = 0, partial = 0;
+    for (int b = 0; b < 2000; ++b) {
+      const Eigen::Vector3d c(u(rng), u(rng), u(rng));
+      const double r = radius(rng), d = b % 2 ? 0.015 : 0.05;
+      const uint64_t mask = shape.near(c, r, d);
+      cleared += mask == 0;
+      partial += mask != 0 && mask != (uint64_t{1} << shape.primitives().size()) - 1;
+      for (int i = 0; i < 20; ++i) {
+        Eigen::Vector3d v(unit(rng), unit(rng), unit(rng));
+        if (v.norm() > 1) v /= v.norm();
+        const Eigen::Vector3d p = c + r * v;
+        ASSERT_EQ(shape.within(p, d, mask), shape.within(p, d)) << grip << " ball " << c.transpose() << " r " << r;
+      }
+    }
+    EXPECT_GT(cleared, 100) << grip;
+    EXPECT_GT(partial, 100) << grip << ": the mask leaves primitives out";
+  }
+}
+
 TEST(ObjectSpec, MalformedObjectFilesAreRejected) {
   const std::string dir = ::testing::TempDir() + "/objects_test";
   std::filesystem::create_directories(dir + "/objects");

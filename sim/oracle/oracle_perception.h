@@ -41,6 +41,8 @@ class OracleGraspSource final : public GraspSource {
   GripperGeometry gripper_;
   std::vector<ObjectGrasp> grasps_;
   std::vector<Eigen::Vector3d> gripper_points_;
+  Eigen::Vector3d points_centre_ = Eigen::Vector3d::Zero();  // a ball around gripper_points_
+  double points_radius_ = 0;
   PosedHand hand_;
   std::mt19937_64 rng_;
 };

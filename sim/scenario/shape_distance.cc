@@ -62,9 +62,20 @@ PosedHand::PosedHand(std::vector<HandPrimitive> primitives) : primitives_(std::m
   for (const Eigen::Vector4d& b : bounds_) whole_[3] = std::max(whole_[3], (b.head<3>() - whole_.head<3>()).norm() + b[3]);
 }
 
-bool PosedHand::within(const Eigen::Vector3d& p, double d) const {
+uint64_t PosedHand::near(const Eigen::Vector3d& c, double radius, double d) const {
+  if ((c - whole_.head<3>()).norm() - whole_[3] - radius >= d) return 0;
+  if (primitives_.size() > 64) return kAll;  // one bit per primitive
+  uint64_t mask = 0;
+  for (size_t i = 0; i < primitives_.size(); ++i)
+    if ((c - bounds_[i].head<3>()).norm() - bounds_[i][3] - radius < d) mask |= uint64_t{1} << i;
+  return mask;
+}
+
+bool PosedHand::within(const Eigen::Vector3d& p, double d, uint64_t mask) const {
+  if (mask == 0) return false;
   if ((p - whole_.head<3>()).norm() - whole_[3] >= d) return false;  // most points: far from the whole hand
   for (size_t i = 0; i < primitives_.size(); ++i) {
+    if (i < 64 && !(mask >> i & 1)) continue;  // the whole ball is d or more from this primitive's sphere
     // Outside the bounding sphere by d or more: the primitive, inside it, is at least as far.
     if ((p - bounds_[i].head<3>()).norm() - bounds_[i][3] >= d) continue;
     if (primitiveDistance(primitives_[i], p) < d) return true;

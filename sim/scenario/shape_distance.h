@@ -1,5 +1,6 @@
 #pragma once
 // Distances from points to a posed object (its parts) and to the posed human hand (its primitives).
+#include <cstdint>
 #include <vector>
 
 #include "sim/scenario/hand_model.h"
@@ -19,7 +20,13 @@ class PosedHand {
  public:
   explicit PosedHand(std::vector<HandPrimitive> primitives);
   // p in the palm frame; the same answer as handDistance(...) < d.
-  bool within(const Eigen::Vector3d& p_palm, double d) const;
+  bool within(const Eigen::Vector3d& p_palm, double d) const { return within(p_palm, d, kAll); }
+  // The primitives that may come within d of some point of the ball (centre, radius) in the palm frame,
+  // as a bit mask: 0 when no point of the ball can be within d of the hand. Points of that ball get the
+  // same answer from within(p, d, mask) as from within(p, d), testing only those primitives.
+  uint64_t near(const Eigen::Vector3d& centre_palm, double radius, double d) const;
+  bool within(const Eigen::Vector3d& p_palm, double d, uint64_t mask) const;
+  static constexpr uint64_t kAll = ~uint64_t{0};
   const std::vector<HandPrimitive>& primitives() const { return primitives_; }
 
  private:
