@@ -5,6 +5,7 @@
 #include <string>
 
 #include "benchmarks/harness/episode_runner.h"
+#include "benchmarks/harness/yardstick_scene.h"
 #include "benchmarks/micro/yardstick.h"
 #include "controller/common/scenes_dir.h"
 #include "sim/mujoco/handover_world.h"
@@ -28,11 +29,20 @@ void BM_EpisodePerSimulatedSecond(benchmark::State& state) {
   const std::string method = kMethods[state.range(1)];
   std::vector<Scenario> scenarios;
   for (const char* name : kScenarios) scenarios.push_back(shipped(name));
-  double sim = 0;
+  double sim = 0, yardstick = 0;
+  int yardsticks = 0;
   for (auto _ : state)
-    for (const Scenario& s : scenarios) sim += runEpisode(s, method, 1, config).sim_time_s;
+    for (const Scenario& s : scenarios) {
+      // This VM's speed drifts by tens of percent within minutes: the unit is measured beside each episode.
+      state.PauseTiming();
+      yardstick += measureYardstickStep(0.3);
+      ++yardsticks;
+      state.ResumeTiming();
+      sim += runEpisode(s, method, 1, config).sim_time_s;
+    }
   state.SetLabel(config.perception + " " + method);
   state.counters["sim_s_per_iteration"] = sim / static_cast<double>(state.iterations());  // ratios per simulated second
+  state.counters["yardstick_s"] = yardstick / yardsticks;
 }
 BENCHMARK(BM_EpisodePerSimulatedSecond)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1})
     ->Unit(benchmark::kMillisecond)->Iterations(1);

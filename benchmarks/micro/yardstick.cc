@@ -22,18 +22,25 @@ void RatioReporter::ReportRuns(const std::vector<Run>& runs) {
     double t = r.real_accumulated_time / static_cast<double>(r.iterations);
     const auto per_sim = r.counters.find("sim_s_per_iteration");  // a benchmark of whole episodes
     if (per_sim != r.counters.end() && per_sim->second.value > 0) t /= per_sim->second.value;
-    times_.emplace_back(r.benchmark_name(), t);
+    const auto local = r.counters.find("yardstick_s");  // the unit measured beside the work
+    times_.push_back({r.benchmark_name(), t, local != r.counters.end() ? local->second.value : 0.0});
   }
 }
 
 void RatioReporter::Finalize() {
   ConsoleReporter::Finalize();
   double yardstick = 0;
-  for (const auto& [name, t] : times_)
-    if (name.rfind("BM_RobotScenePhysicsStep", 0) == 0) yardstick = t;
+  for (const Time& t : times_)
+    if (t.name.rfind("BM_RobotScenePhysicsStep", 0) == 0) yardstick = t.seconds;
   if (yardstick <= 0) return;
   std::printf("\nIn robot-scene physics steps (BM_RobotScenePhysicsStep = %.1f us in this run):\n", yardstick * 1e6);
-  for (const auto& [name, t] : times_) std::printf("  %-60s %10.2f\n", name.c_str(), t / yardstick);
+  for (const Time& t : times_) {
+    if (t.local_yardstick > 0)
+      std::printf("  %-60s %10.2f  (unit measured beside it: %.1f us)\n", t.name.c_str(), t.seconds / t.local_yardstick,
+                  t.local_yardstick * 1e6);
+    else
+      std::printf("  %-60s %10.2f\n", t.name.c_str(), t.seconds / yardstick);
+  }
 }
 
 int runBenchmarksWithRatios(int argc, char** argv) {

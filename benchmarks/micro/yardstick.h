@@ -14,14 +14,20 @@ namespace handover {
 void robotScenePhysicsStep(benchmark::State& state);
 
 // Console output plus, at the end, every benchmark's real time over the yardstick's (per simulated
-// second for a benchmark that sets the counter sim_s_per_iteration).
+// second for a benchmark that sets the counter sim_s_per_iteration; over the counter yardstick_s, the
+// unit measured beside the work, for a benchmark that sets it).
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override;
   void Finalize() override;
 
  private:
-  std::vector<std::pair<std::string, double>> times_;  // name, real seconds per iteration
+  struct Time {
+    std::string name;
+    double seconds;          // real seconds per iteration (per simulated second)
+    double local_yardstick;  // 0: none
+  };
+  std::vector<Time> times_;
 };
 
 // main() of a micro-benchmark binary: Google Benchmark's flags, the yardstick, the ratios.
