@@ -56,12 +56,13 @@ TEST(EpisodeFailures, AWithdrawingHumanGivesTimeout) {
 }
 
 TEST(EpisodeFailures, TheHumanTouchingTheRobotGivesHandContact) {
-  // The human's hand sweeps from one side of the gripper waiting at home to the other, through it (both
-  // poses are clear of the robot: a pose inside it is refused when the scenario is checked).
+  // The human, holding the box from above, turns it half a turn while the robot approaches: the hand
+  // swings into the gripper's way (an approach through the robot at home is refused when the scenario is
+  // checked, so the robot has to be on its way).
   EpisodeConfig config;
   config.time_limit_s = 8;
   const EpisodeResult r = runEpisode(
-      scenario("object: cracker_box\nholding: bottom\nhand_position: [0.40, 0.2, 0.46]\nrest_position: [0.40, -0.2, 0.46]\nseed: 3\n"),
+      scenario("object: cracker_box\nholding: top\nlocation: center\nrotate_deg: 180\nrotate_duration_s: 4\nseed: 3\n"),
       "mpc", 1, config);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.failure, "hand_contact") << r.task_log;
@@ -111,6 +112,17 @@ TEST(Episode, EveryShippedScenarioIsClearOfTheRobotAtHomeAndAPoseInsideItIsRefus
   EXPECT_THROW(runEpisode(inside, "mpc", 1, EpisodeConfig{}), InputError);  // before any simulation
   EXPECT_EQ(refusal(scenario("object: cracker_box\nholding: bottom\nlocation: center\nrest_position: [0.35, 0.0, 0.50]\n")).first,
             "rest_position");
+  // Both ends clear, the straight approach between them through the robot's hand.
+  const Scenario across = scenario("object: cracker_box\nholding: bottom\nhand_position: [0.42, -0.25, 0.55]\n"
+                                   "rest_position: [0.42, 0.25, 0.55]\n");
+  const auto [across_key, across_reason] = refusal(across);
+  EXPECT_EQ(across_key, "approach");
+  EXPECT_NE(across_reason.find("of the robot at home at "), std::string::npos) << across_reason;
+  // At rest (the approach starts at 1 s) the banana, held at its middle, hangs into the table top.
+  const auto [low_key, low_reason] = refusal(scenario("object: banana\nlocation: center\nrest_position: [1.0, -0.2, 0.06]\n"
+                                                      "approach: {start_s: 1.0, duration_s: 1.0}\n"));
+  EXPECT_EQ(low_key, "rest_position");
+  EXPECT_NE(low_reason.find("into the table top at 0.00 s"), std::string::npos) << low_reason;
 }
 
 TEST(Episode, UnknownMethodIsAnInputError) {

@@ -21,6 +21,7 @@
 #include "sim/mujoco/rgbd_camera.h"
 #include "sim/mujoco/scene_obstacles.h"
 #include "sim/mujoco/sim_robot.h"
+#include "sim/scenario/approach_clearance.h"
 #include "sim/scenario/shape_distance.h"
 
 namespace handover {
@@ -82,6 +83,7 @@ void checkClearOfRobotAtHome(const Scenario& scenario, const KinematicChain& cha
   for (const CollisionModel::Link& link : collision.links)
     for (int s = link.first; s < link.first + link.count; ++s) links[s] = link.name;
   scenario.checkClearOfRobot(spheres, links);
+  checkApproachClear(scenario, spheres, links);
 }
 
 }  // namespace

@@ -72,8 +72,9 @@ struct EpisodeOptions {
   bool measure_segmentation = false;
 };
 
-// Throws InputError (the scenario file, the key) if the scenario's hand or object, at the handover pose
-// or at rest, overlaps the robot standing at home (its collision spheres).
+// Throws InputError (the scenario file, the key) if the scenario's hand or object, at the handover pose,
+// at rest or anywhere on the approach between them, overlaps the robot standing at home (its collision
+// spheres), or on the approach dips into the table top (approach_clearance.h).
 void checkScenarioClearOfRobot(const Scenario& scenario);
 
 // Throws InputError for an unknown method or bad configuration.

@@ -1,5 +1,7 @@
 #include "sim/scenario/hand_model.h"
 
+#include <algorithm>
+
 #include "controller/common/input_error.h"
 #include "controller/common/yaml_reader.h"
 #include "sim/scenario/object_spec.h"
@@ -22,6 +24,11 @@ FingerModel readFinger(const YamlReader& r, const std::string& name) {
 }
 
 }  // namespace
+
+double HandPrimitive::lowestZ(const Pose& T_world_palm) const {
+  if (is_box) return (T_world_palm * centre).z() - (T_world_palm.linear().cwiseAbs() * half_extents).z();
+  return std::min((T_world_palm * from).z(), (T_world_palm * to).z()) - radius;
+}
 
 std::string handModelPath(const std::string& scenes_dir) { return scenes_dir + "/human/hand.yaml"; }
 

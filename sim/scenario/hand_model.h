@@ -32,6 +32,9 @@ struct HandPrimitive {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();        // box, palm frame
   Eigen::Vector3d from = Eigen::Vector3d::Zero(), to = Eigen::Vector3d::Zero();  // capsule, palm frame
   double radius = 0;                         // capsule
+
+  // Height of its lowest point with the palm at T_world_palm.
+  double lowestZ(const Pose& T_world_palm) const;
 };
 
 struct HandModel {

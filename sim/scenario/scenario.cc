@@ -18,9 +18,7 @@ void checkClearOfTable(const Scenario& s, const YamlReader& r, const std::string
   if (object_z < 0.01) r.fail(key, "puts the object " + std::to_string(-100 * (object_z - 0.01)).substr(0, 4) +
                                        " cm into the table top (holding '" + s.holding + "')");
   for (const HandPrimitive& p : s.hand.posed(s.holdingWay().grip)) {
-    const double z = p.is_box ? (T_palm * p.centre).z() - (T_palm.linear().cwiseAbs() * p.half_extents).z()
-                              : std::min((T_palm * p.from).z(), (T_palm * p.to).z()) - p.radius;
-    if (z < 0.01) r.fail(key, "puts the human's " + p.name + " into the table top (holding '" + s.holding + "')");
+    if (p.lowestZ(T_palm) < 0.01) r.fail(key, "puts the human's " + p.name + " into the table top (holding '" + s.holding + "')");
   }
 }
 
