@@ -55,9 +55,7 @@ void addPandaGripperHardware(tinyxml2::XMLDocument& doc, const PandaServoGains& 
   tinyxml2::XMLElement* tendon = mjcf::section(root, "tendon")->InsertNewChildElement("fixed");
   tendon->SetAttribute("name", kWidthTendon);
   for (const char* j : {kFingerJoint1, kFingerJoint2}) {
-    // The drive's velocity gain on the width, as finger damping (twice the gain: the mimic moves both).
-    tinyxml2::XMLElement* joint = required(root, "joint", j);
-    joint->SetAttribute("damping", mjcf::num(joint->DoubleAttribute("damping") + 2 * g.gripper_kv).c_str());
+    required(root, "joint", j);
     tinyxml2::XMLElement* e = tendon->InsertNewChildElement("joint");
     e->SetAttribute("joint", j);
     e->SetAttribute("coef", 1);
@@ -67,7 +65,7 @@ void addPandaGripperHardware(tinyxml2::XMLDocument& doc, const PandaServoGains& 
   grip->SetAttribute("tendon", kWidthTendon);
   grip->SetAttribute("gainprm", mjcf::num(g.gripper_kp).c_str());
   grip->SetAttribute("biastype", "affine");
-  grip->SetAttribute("biasprm", ("0 " + mjcf::num(-g.gripper_kp) + " 0").c_str());
+  grip->SetAttribute("biasprm", ("0 " + mjcf::num(-g.gripper_kp) + " " + mjcf::num(-g.gripper_kv)).c_str());
   grip->SetAttribute("forcerange", "-100 100");  // SimRobot narrows it to the commanded grasp force
 
   // Finger pads: high friction with torsional friction, so a pinched object neither slides nor spins.

@@ -17,7 +17,11 @@ struct PandaServoGains {
   Vec7 kv = (Vec7() << 450, 450, 350, 350, 200, 200, 200).finished();
   double armature = 0.1;        // kg m^2, reflected motor inertia per arm joint
   double gripper_kp = 2000.0;   // N/m on the finger width
-  double gripper_kv = 100.0;    // N s/m
+  // N s/m on the width, in the drive (Euler integrates it explicitly): the fingers closing together (0.03 kg)
+  // see 4 kv, kv dt / m = 1.3 against the limit 2, slightly over-critical (critical: 7.7). As joint damping
+  // (implicit) it made the pads chatter on a squeezed object: the constraint solver does not see the
+  // damping, which at 0.2 N s per finger outweighs the finger's 15 g thirteen times within a step.
+  double gripper_kv = 10.0;
   double finger_friction = 1.5;  // sliding friction of the finger pads
   double finger_solref_timeconst = 0.004;  // s, contact time constant of the pads (>= 2 timesteps)
 };
@@ -25,7 +29,7 @@ struct PandaServoGains {
 // `doc` already holds the converted robot (appendUrdfRobot). A joint servo is an actuator of force
 // ctrl - kp q and the joint's damping kv (the physics integrates damping implicitly, so Euler is stable
 // with these gains at 1 kHz); SimRobot sets ctrl = kp q_d + kv dq_d + gravity and clamps the sum to the
-// effort limit. The gripper drive likewise: kp on the width, kv as the fingers' damping.
+// effort limit. The gripper drive is one actuator of force kp (ctrl - width) - kv d(width)/dt, clamped.
 void addPandaHardware(tinyxml2::XMLDocument& doc, const JointLimits& limits,
                       const std::array<std::string, kDof>& joint_names, const PandaServoGains& gains);
 // The hand's part of it alone (gripper drive, pad friction, F/T and TCP sites), for a hand without the arm.
