@@ -96,8 +96,15 @@ TEST(TaskStateMachine, HandsOverFromApproachThroughGraspAndDropToHome) {
   rig.hand = Eigen::Vector3d(0.6, 0.05, 0.22);
   const GraspCandidate g = graspAt({0.55, 0.05, 0.30});
   rig.grasps = {g};
-  rig.run(30, [&] { return rig.fsm->state() == TaskState::kDone; });
+  double grasp_done = -1, retreat = -1;  // the gripper's grasp ending; the retreat starting
+  rig.run(30, [&] {
+    if (rig.fsm->state() == TaskState::kGraspClose && grasp_done < 0 && !rig.robot.readOnce().busy) grasp_done = rig.state.time;
+    if (rig.fsm->state() == TaskState::kGraspRetreat && retreat < 0) retreat = rig.state.time;
+    return rig.fsm->state() == TaskState::kDone;
+  });
   ASSERT_EQ(rig.fsm->state(), TaskState::kDone) << rig.fsm->log();
+  // Held still after the grasp ends, for the human to let go (0.1 s after both fingers touch).
+  EXPECT_NEAR(retreat - grasp_done, rig.config.hold_after_close_s, 0.0025);  // two ticks of sampling
   const TaskTimes& t = rig.fsm->times();
   EXPECT_LT(t.approach_started, t.standoff_reached);
   EXPECT_LT(t.standoff_reached, t.closing_started);

@@ -228,13 +228,19 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
           lineStalled(t, (T.translation() - grasp_pose_.translation()).norm())) {
         gripper_.grasp(0.0, config_.close_speed, config_.close_force, 0.0, config_.open_width);
         times_.closing_started = t;
+        closed_at_ = -1;
         enter(TaskState::kGraspClose, t);
         m.kind = MotionRequest::Kind::kHold;
       }
       break;
 
     case TaskState::kGraspClose:
-      if (!gripper_.readOnce().busy && t - entered_at_ >= config_.hold_after_close_s) enter(TaskState::kGraspRetreat, t);
+      if (gripper_.readOnce().busy) {
+        closed_at_ = -1;
+      } else {
+        if (closed_at_ < 0) closed_at_ = t;
+        if (t - closed_at_ >= config_.hold_after_close_s) enter(TaskState::kGraspRetreat, t);
+      }
       break;
 
     case TaskState::kGraspRetreat: {

@@ -44,7 +44,9 @@ struct TaskConfig {
   double grasp_angle_deg = 6;
   double line_speed = 0.12;         // m/s along the straight lines of Grasp
   double close_speed = 0.1, close_force = 40;  // m/s, N
-  double hold_after_close_s = 0.2;  // the human lets go 0.1 s after both fingers touch
+  // Held still this long after the grasp ends (the fingers stopped for the gripper's stall time): the
+  // human lets go 0.1 s after both fingers touch, and a retreat before that pulls the object out.
+  double hold_after_close_s = 0.1;
   double approach_stall_s = 2.5;    // an approach that gets no closer (1 cm, counting 0.2 m per rad) in this
   double avoid_grasp_s = 5.0;       // long gives up on that grasp, which is then passed over for this long
   double stall_s = 1.0;             // a straight line that gains less than 1 mm in this long has stalled:
@@ -107,6 +109,7 @@ class TaskStateMachine {
 
   TaskState state_ = TaskState::kWait;
   double entered_at_ = 0;
+  double closed_at_ = -1;  // when the gripper reported its grasp done, in GraspClose
   int attempts_ = 0;
   TaskTimes times_;
   std::string log_;

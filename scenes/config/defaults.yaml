@@ -142,7 +142,7 @@ task:
   line_speed: 0.12                 # m/s along the straight lines of Grasp
   close_speed: 0.1                 # m/s
   close_force: 40                  # N
-  hold_after_close_s: 0.2
+  hold_after_close_s: 0.1          # s held still after the grasp ends (the human lets go 0.1 s after both fingers touch)
   stall_s: 1                       # a straight line that gains less than 1 mm in this long has stalled
   approach_stall_s: 2.5            # an approach that gets no closer this long gives up on its grasp ...
   avoid_grasp_s: 5                 # ... which is passed over this long
