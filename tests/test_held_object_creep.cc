@@ -1,7 +1,7 @@
 // A held object does not creep out of the grasp while the arm carries it: the banana pinched on its
 // rounded tip (the pads' normals tilt along it, wedging it out unless friction holds), carried for 4 s as
 // the task carries an object to its place. This decides the noslip solver's iterations (world.xml):
-// with 4 the banana moved 24.5 mm, with 16 0.45 mm.
+// with 4 the banana moved 6.5 mm, with 16 0.17 mm.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -8,8 +8,8 @@
 <mujoco model="handover_world">
   <compiler angle="radian" autolimits="true" inertiafromgeom="auto"/>
   <!-- noslip: without it a pinched object creeps out of the grasp at about 1 mm/s (soft friction). Its
-       iterations decide whether it converges: a banana pinched on its tip and carried for 4 s moves 24.5 mm
-       in the grasp with 4, 5.2 with 8, 0.45 with 16, 0.14 with 32 (tests/test_held_object_creep.cc). -->
+       iterations decide whether it converges: a banana pinched on its tip and carried for 4 s moves 6.5 mm
+       in the grasp with 4, 8.3 with 8, 0.17 with 16, 0.15 with 32 (tests/test_held_object_creep.cc). -->
   <option timestep="0.001" integrator="Euler" cone="elliptic" gravity="0 0 -9.81" noslip_iterations="16"/>
   <visual>
     <global offwidth="1280" offheight="720"/>
