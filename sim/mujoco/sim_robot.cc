@@ -55,16 +55,13 @@ void SimRobot::applySetpoint(const Vec7& q_d, const Vec7& dq_d) {
 
 void SimRobot::firmwareStep() {
   mjData* d = world_.data();
-  mjModel* m = world_.model();
   for (int i = 0; i < kDof; ++i) {
     const double q = d->qpos[qpos_adr_[i]], dq = d->qvel[dof_adr_[i]];
     const double tau = kp_[i] * (q_set_[i] - q) + kv_[i] * (dq_set_[i] - dq) + d->qfrc_bias[dof_adr_[i]];
-    const double clamped = std::clamp(tau, tau_min_[i], tau_max_[i]);
-    // The actuator adds -kp q, the joint's damping -kv dq: the sum is the servo torque. A saturated motor
-    // adds no damping, so for that step the joint has none and the torque is exactly the limit.
-    const double damping = clamped == tau ? kv_[i] : 0.0;
-    m->dof_damping[dof_adr_[i]] = damping;
-    d->ctrl[servo_[i]] = clamped + kp_[i] * q + damping * dq;
+    // The actuator adds -kp q, the joint's damping -kv dq: the sum is the clamped servo torque at the
+    // step's start. The damping's answer within the step is not clamped (as with MuJoCo's implicit
+    // integrator and a clamped actuator): dropping it at saturation made the wrists chatter at the limit.
+    d->ctrl[servo_[i]] = std::clamp(tau, tau_min_[i], tau_max_[i]) + kp_[i] * q + kv_[i] * dq;
   }
   gripperStep();
 }
@@ -168,8 +165,8 @@ void SimRobot::measure(RobotState& s) {
   for (int i = 0; i < kDof; ++i) {
     s.q[i] = d->qpos[qpos_adr_[i]];
     s.dq[i] = d->qvel[dof_adr_[i]];
-    // The motor's torque, its damping included (at the end of the step: Euler's damping is implicit).
-    s.tau_J[i] = d->actuator_force[servo_[i]] - m->dof_damping[dof_adr_[i]] * s.dq[i];
+    // The motor's torque over the last step, its damping included (at the step's end: it is implicit).
+    s.tau_J[i] = d->actuator_force[servo_[i]] - kv_[i] * s.dq[i];
   }
   s.O_T_EE = chain_.tipPose(s.q);  // from the robot's own model, as a real driver computes it
   s.time = d->time;
