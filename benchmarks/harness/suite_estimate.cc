@@ -7,10 +7,11 @@
 namespace handover {
 namespace {
 
-// The main job (scripts/main.sh, and its oracle half) on c. 499c5b2 with the oracle's grasp filter, 2 jobs
-// on 2 cores of an AMD Zen 5: 8304 simulated s of vision episodes in 429 s and 7872 of oracle ones in 320 s
-// (103 and 81 ms per simulated second per job, yardstick 25-26 us), 12.3 simulated s per episode.
-constexpr double kOracleStepsPerSimSecond = 3250, kVisionStepsPerSimSecond = 4050, kSimSecondsPerEpisode = 12.3;
+// The main job (scripts/main.sh, and its oracle half) at b3451ac and 5bf74ed (Euler, the contact midphase),
+// 2 jobs on 2 cores of an AMD Zen 5: 8544 and 8236 simulated s of vision episodes in 341 and 334 s, 8008
+// and 7965 of oracle ones in 258 and 269 s (80 and 66 ms per simulated second per job, yardstick 25-26 us
+// when the VM was quiet), 12.35 simulated s per episode.
+constexpr double kOracleStepsPerSimSecond = 2550, kVisionStepsPerSimSecond = 3100, kSimSecondsPerEpisode = 12.35;
 
 }  // namespace
 
