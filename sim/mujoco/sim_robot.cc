@@ -18,7 +18,7 @@ SimRobot::SimRobot(World& world, const KinematicChain& chain, const SimRobotConf
     dof_adr_[i] = m->jnt_dofadr[j];
     servo_[i] = world.id(mjOBJ_ACTUATOR, servos[i]);
     kp_[i] = -m->actuator_biasprm[servo_[i] * mjNBIAS + 1];
-    kv_[i] = m->dof_damping[dof_adr_[i]];
+    kv_[i] = m->dof_damping[dof_adr_[i]];  // the servo's kv (panda_hardware.cc; panda.urdf declares no damping)
     tau_min_[i] = m->actuator_forcerange[2 * servo_[i]];
     tau_max_[i] = m->actuator_forcerange[2 * servo_[i] + 1];
   }

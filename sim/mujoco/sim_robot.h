@@ -1,9 +1,10 @@
 #pragma once
 // The MuJoCo Panda behind the same interface a real-robot driver implements.
 //
-// Each physics step (1 kHz) its firmware hook drives the joint servos toward the last accepted setpoint,
-// ctrl = kp q_d + kv dq_d + gravity/Coriolis compensation (as the Panda's own controller compensates them;
-// a payload is not compensated), and runs the gripper: the width reference ramps at the commanded speed
+// Each physics step (1 kHz) its firmware hook drives the joint servos toward the last accepted setpoint
+// with the torque kp (q_d - q) + kv (dq_d - dq) + gravity/Coriolis compensation, clamped to the effort limit
+// (as the Panda's own controller compensates them; a payload is not compensated; kv is the joint's damping,
+// which the physics integrates implicitly), and runs the gripper: the width reference ramps at the commanded speed
 // with the drive force capped at the commanded force. The period is the physics timestep: call
 // read(), write() and world.step() once each per period.
 #include <array>
