@@ -82,7 +82,6 @@ void checkClearOfRobotAtHome(const Scenario& scenario, const KinematicChain& cha
   std::vector<std::string> links(spheres.size());
   for (const CollisionModel::Link& link : collision.links)
     for (int s = link.first; s < link.first + link.count; ++s) links[s] = link.name;
-  scenario.checkClearOfRobot(spheres, links);
   checkApproachClear(scenario, spheres, links);
 }
 

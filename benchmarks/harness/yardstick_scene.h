@@ -1,6 +1,7 @@
 #pragma once
 // The project's unit of speed: one physics step of the robot scene, the Panda holding home through
-// SimRobot, with the solver options pinned (implicit, elliptic cones, Newton 100 iterations, noslip 4)
+// SimRobot, with the solver options pinned (implicit, elliptic cones, Newton 100 iterations, noslip 4,
+// MuJoCo's own collision filter rather than the midphase),
 // whatever the scene's are now, so that tuning scenes/world/world.xml does not move the unit. The
 // micro-benchmarks report in it (BM_RobotScenePhysicsStep); `bench` measures it to estimate a suite.
 #include <memory>

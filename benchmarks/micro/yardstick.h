@@ -1,7 +1,7 @@
 #pragma once
 // The project's speed yardstick, BM_RobotScenePhysicsStep: one physics step of the robot scene with the
 // Panda holding home through SimRobot, with the solver options pinned (implicit, elliptic cones, Newton
-// 100 iterations, noslip 4) whatever the scene's are now. Machines differ several-fold; speeds are quoted as multiples of
+// 100 iterations, noslip 4, MuJoCo's own collision filter) whatever the scene's are now. Machines differ several-fold; speeds are quoted as multiples of
 // this step measured in the same run. Every micro-benchmark binary registers it and, through
 // RatioReporter, prints each benchmark's time in these units after the table.
 #include <benchmark/benchmark.h>

@@ -1,9 +1,10 @@
 #pragma once
-// The scripted approach, checked along its whole path: sampled every 10 ms from rest to the handover pose,
-// the hand and the object stay 1 cm above the table top (as at the handover pose) and clear of the robot
-// standing at home (its collision spheres, base frame centre and radius; `links` names each sphere's link).
-// Throws InputError (the scenario's file; key rest_position while the hand is still at rest, else
-// approach; the time and what would touch what).
+// The human's script against the table and the robot standing at home: the handover pose, then the
+// approach sampled every 10 ms from rest to it, then the rest pose. Everywhere the hand and the object stay
+// 1 cm above the table top (as checked at load for the handover pose) and clear of the robot's collision
+// spheres (base frame centre and radius; `links` names each sphere's link). Throws InputError (the
+// scenario's file; key location or hand_position for the handover pose, rest_position at rest, approach
+// between them with the time; what would go into what).
 #include <string>
 #include <vector>
 

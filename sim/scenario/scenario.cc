@@ -7,7 +7,6 @@
 #include "controller/common/input_error.h"
 #include "controller/common/yaml_reader.h"
 #include "sim/scenario/holding_contact.h"
-#include "sim/scenario/shape_distance.h"
 
 namespace handover {
 namespace {
@@ -128,25 +127,6 @@ Scenario readScenario(const YamlReader& r, const std::string& scenes_dir) {
 }
 
 }  // namespace
-
-void Scenario::checkClearOfRobot(const std::vector<Eigen::Vector4d>& spheres, const std::vector<std::string>& links) const {
-  const std::vector<HandPrimitive> shape = hand.posed(holdingWay().grip);
-  const Pose T_palm_object = holdingWay().T_object_palm().inverse();
-  auto check = [&](const Pose& T_world_palm, const std::string& key) {
-    for (size_t i = 0; i < spheres.size(); ++i) {
-      const Eigen::Vector3d c = spheres[i].head<3>();
-      const double hand_gap = handDistance(shape, T_world_palm, c) - spheres[i][3];
-      const double object_gap = objectDistance(object, T_world_palm * T_palm_object, c) - spheres[i][3];
-      const std::string link = i < links.size() ? links[i] : "the robot";
-      if (hand_gap < 0) throw InputError(source, key, "puts the human's hand into " + link + " of the robot at home");
-      if (object_gap < 0) throw InputError(source, key, "puts the object into " + link + " of the robot at home");
-    }
-  };
-  check(T_world_palm(), location.empty() ? "hand_position" : "location");
-  Pose rest = T_world_palm();
-  rest.translation() = rest_position;
-  check(rest, "rest_position");
-}
 
 void Scenario::checkTimesWithin(double limit) const {
   const std::string why = "at or after the episode's time limit (" + std::to_string(limit).substr(0, 5) + " s)";

@@ -54,10 +54,6 @@ struct Scenario {
   // Throws InputError (this file, the key) for a scripted time at or after `time_limit_s`: the episode
   // would end before it, and the robot be scored for the scenario's mistake.
   void checkTimesWithin(double time_limit_s) const;
-  // Throws InputError (this file; location, hand_position or rest_position) if the hand or the object,
-  // at the handover pose or at rest, overlaps a robot sphere (base frame centre and radius; `links`
-  // names each sphere's link): the robot, standing at home, would start inside the human.
-  void checkClearOfRobot(const std::vector<Eigen::Vector4d>& spheres, const std::vector<std::string>& links) const;
   Pose T_world_object() const;  // at the handover pose
 };
 
