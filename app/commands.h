@@ -17,5 +17,6 @@ Command addRun(CLI::App& app);       // one handover episode
 Command addBench(CLI::App& app);     // a benchmark suite
 Command addPerceive(CLI::App& app);  // the vision stack on one frame
 Command addConfig(CLI::App& app);    // every configuration key as YAML
+Command addFeasibility(CLI::App& app);  // whether any grasp of a scenario can be reached
 
 }  // namespace handover::cli

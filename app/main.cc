@@ -11,14 +11,15 @@
 int main(int argc, char** argv) {
   using namespace handover;
   CLI::App app("handover: simulated human-to-robot handovers with a Franka Panda (MPC and baselines), and their "
-               "benchmarks.\nExit codes: 0 success, 1 the handover failed (run) or the pose was not reached (reach), "
+               "benchmarks.\nExit codes: 0 success, 1 the handover failed (run), the pose was not reached (reach) or no grasp "
+               "can be reached (feasibility), "
                "2 bad input, 3 an input/output or internal error.",
                "handover");
   app.require_subcommand(1);
   app.fallthrough(false);
   std::map<const CLI::App*, cli::Command> commands;
   std::string known;  // in the order of --help
-  for (auto add : {cli::addRun, cli::addBench, cli::addRender, cli::addPerceive, cli::addReach, cli::addFk, cli::addConfig}) {
+  for (auto add : {cli::addRun, cli::addBench, cli::addRender, cli::addPerceive, cli::addReach, cli::addFeasibility, cli::addFk, cli::addConfig}) {
     cli::Command command = add(app);
     const CLI::App* sub = app.get_subcommands([](CLI::App*) { return true; }).back();
     commands[sub] = std::move(command);

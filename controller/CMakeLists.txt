@@ -28,11 +28,11 @@ target_link_libraries(handover_mpc PUBLIC handover_collision handover_robot)
 target_compile_options(handover_mpc PRIVATE -fno-math-errno)
 
 # Task layer: state machine, grasp selection, reachability.
-add_library(handover_task task/grasp_selector.cc task/ik_reachability.cc task/task_state_machine.cc)
-target_link_libraries(handover_task PUBLIC handover_robot handover_perception)
+add_library(handover_task task/grasp_feasibility.cc task/grasp_selector.cc task/ik_reachability.cc task/task_state_machine.cc)
+target_link_libraries(handover_task PUBLIC handover_collision handover_robot handover_perception)
 
 # Motion policies: the MPC's, the reactive baseline, the line proposal.
-add_library(handover_motion motion/line_proposal.cc motion/mpc_policy.cc motion/reactive_policy.cc)
+add_library(handover_motion motion/branch_guide.cc motion/line_proposal.cc motion/mpc_policy.cc motion/reactive_policy.cc)
 target_link_libraries(handover_motion PUBLIC handover_mpc handover_task)
 
 # The handover pipeline: methods and the wiring of task, selection and motion.

@@ -20,5 +20,6 @@ add_library(handover_sensors sensors/skeleton_tracker.cc)
 target_link_libraries(handover_sensors PUBLIC handover_sim handover_perception)
 
 # Perception from simulator truth.
-add_library(handover_oracle oracle/antipodal_grasps.cc oracle/oracle_perception.cc)
+add_library(handover_oracle oracle/antipodal_grasps.cc oracle/open_gripper_clearance.cc oracle/oracle_perception.cc
+  oracle/scenario_feasibility.cc)
 target_link_libraries(handover_oracle PUBLIC handover_sim handover_perception handover_task)

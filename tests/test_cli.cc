@@ -138,6 +138,7 @@ TEST(Cli, EverySubcommandAnswersHelpWithItsOptions) {
       {"render", {"--out", "--scenario", "--view", "--width", "=1280", "--height", "=720", "--no-shadows"}},
       {"perceive", {"--scenario", "--out", "--at", "--width", "--height", "--config", "--execute"}},
       {"reach", {"--target", "--record", "--timeout", "=10", "--config"}},
+      {"feasibility", {"--scenario", "--config"}},
       {"fk", {"--q"}},
       {"config", {"--config"}}};
   for (const auto& [command, options] : expected) {
@@ -152,7 +153,7 @@ TEST(Cli, EverySubcommandAnswersHelpWithItsOptions) {
   EXPECT_NE(top.out.find("Exit codes: 0 success, 1 the handover failed"), std::string::npos) << top.out;
   const Result unknown = run("simulate --scenario x");
   EXPECT_EQ(unknown.code, 2);
-  EXPECT_NE(unknown.out.find("unknown command 'simulate' (known: run, bench, render, perceive, reach, fk, config"), std::string::npos)
+  EXPECT_NE(unknown.out.find("unknown command 'simulate' (known: run, bench, render, perceive, reach, feasibility, fk, config"), std::string::npos)
       << unknown.out;
 }
 
@@ -277,14 +278,42 @@ TEST(Cli, BenchResumesWithoutRedoingFinishedEpisodes) {
   std::getline(in, row);
   EXPECT_EQ(header.rfind("method,configurations,episodes,successes,success_rate", 0), 0u) << header;
   EXPECT_EQ(row.rfind("yang2021,2,2,", 0), 0u) << row;
+  // Both smoke configurations are feasible: every episode counts toward the rate over feasible ones.
+  EXPECT_NE(header.find(",feasible_configurations,feasible_episodes,feasible_successes,success_rate_feasible"), std::string::npos) << header;
+  EXPECT_NE(row.find(",2,2,"), row.rfind(",2,2,")) << row;
   EXPECT_TRUE(std::filesystem::exists(dir / "summary.md"));
-  EXPECT_TRUE(std::filesystem::exists(dir / "configurations.csv"));
+  std::ifstream per((dir / "configurations.csv").string());
+  std::getline(per, header);
+  std::getline(per, row);
+  EXPECT_EQ(header.substr(header.size() - 9), ",feasible") << header;
+  EXPECT_EQ(row.substr(row.size() - 2), ",1") << row;
   std::filesystem::remove_all(dir);
 }
 
 }  // namespace
 
 namespace {
+
+TEST(Cli, FeasibilitySaysWhetherAnyGraspCanBeReachedWithExitCode0Or1) {
+  const std::string scenario = std::string(HANDOVER_TEST_SCENES_DIR) + "/scenarios/location_cracker_box_center_top.yaml";
+  Result r = run("feasibility --scenario " + scenario);
+  ASSERT_EQ(r.code, 0) << r.out;
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["scenario"], "location_cracker_box_center_top");
+  EXPECT_TRUE(j["feasible"].get<bool>());
+  EXPECT_EQ(j["q_standoff"].size(), 7u);
+  EXPECT_EQ(j["grasp_pose"].size(), 7u);
+  // The same object held 1.2 m out: beyond the arm, every grasp (both flips) checked, exit 1.
+  const std::filesystem::path far = std::filesystem::temp_directory_path() / "handover_cli_far.yaml";
+  std::ofstream(far.string()) << "object: banana\nholding: middle\nhand_position: [1.2, 0.0, 0.35]\nseed: 3\n";
+  r = run("feasibility --scenario " + far.string());
+  ASSERT_EQ(r.code, 1) << r.out;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["feasible"].get<bool>());
+  EXPECT_EQ(j["reason"], "no IK solution");
+  EXPECT_EQ(j["grasp_poses_checked"].get<int>(), 2 * j["grasps"].get<int>());
+  std::filesystem::remove(far);
+}
 
 TEST(Cli, ReachDrivesTheSimulatedPandaToThePoseAndRecordsAVideo) {
   const std::filesystem::path video = std::filesystem::temp_directory_path() / "handover_cli_reach_test.mp4";

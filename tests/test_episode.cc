@@ -58,12 +58,13 @@ TEST(EpisodeFailures, AWithdrawingHumanGivesTimeout) {
 TEST(EpisodeFailures, TheHumanTouchingTheRobotGivesHandContact) {
   // The human, holding the box from above, turns it half a turn while the robot approaches: the hand
   // swings into the gripper's way (an approach through the robot at home is refused when the scenario is
-  // checked, so the robot has to be on its way).
+  // checked, so the robot has to be on its way). The baseline's reactive motion meets it (the MPC methods'
+  // branch guide finds no configuration reaching these grasps and gives them up).
   EpisodeConfig config;
   config.time_limit_s = 8;
   const EpisodeResult r = runEpisode(
       scenario("object: cracker_box\nholding: top\nlocation: center\nrotate_deg: 180\nrotate_duration_s: 4\nseed: 3\n"),
-      "mpc", 1, config);
+      "yang2021", 1, config);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.failure, "hand_contact") << r.task_log;
   ASSERT_FALSE(r.events.empty());

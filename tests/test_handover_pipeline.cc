@@ -96,13 +96,17 @@ TEST_P(EveryMethod, AfterARefusedCommandThePolicyResumesFromRest) {
 }
 
 TEST_P(EveryMethod, ReachabilityFiltersGraspsOnlyForTheRMethods) {
-  // The only grasp is 1.5 m away: the -R methods cannot select it and keep waiting; the others go.
+  // The only grasp is 1.5 m away: the -R methods cannot select it and keep waiting; the others go, and the
+  // MPC's branch guide, finding no configuration that reaches it, makes the task give it up at once.
   Rig rig(GetParam());
   rig.grasps = {topGrasp({1.5, 0.0, 0.30}, 3)};
   rig.run(1.5, [] { return false; });
-  const bool filtered = methodByName(GetParam()).reachability;
-  EXPECT_EQ(rig.pipeline->task().state(), filtered ? TaskState::kWait : TaskState::kApproach) << GetParam();
-  EXPECT_EQ(rig.pipeline->task().presentedWithoutGrasp(rig.tick * 0.001) > 0, filtered) << GetParam();
+  const Method& m = methodByName(GetParam());
+  const TaskStateMachine& task = rig.pipeline->task();
+  EXPECT_EQ(task.state(), m.reachability ? TaskState::kWait : TaskState::kApproach) << GetParam();
+  const bool given_up = task.log().find("gives up on grasp 3: no configuration reaches it") != std::string::npos;
+  EXPECT_EQ(given_up, m.mpc && !m.reachability) << task.log();
+  EXPECT_EQ(task.presentedWithoutGrasp(rig.tick * 0.001) > 0, m.reachability || m.mpc) << GetParam();
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod, ::testing::Values("mpc", "mpc-r", "mpc-goalset", "yang2021", "yang2021-r"),

@@ -50,6 +50,7 @@ struct Rig {
       if (tick % 67 == 0 && hand) fsm->onHand({state.time, !lost, *hand});
       if (tick % 200 == 0) fsm->onGrasps(state.time, grasps);
       const MotionRequest m = fsm->update(state);
+      last_request = m;
       ASSERT_EQ(robot.write(policy.update(state, m, {})), ReturnType::kOk) << robot.lastError();
       if (until()) return;
     }
@@ -69,6 +70,7 @@ struct Rig {
   bool lost = false;  // the tracker reports the hand as not tracked
   std::vector<GraspCandidate> grasps;
   Eigen::Vector3d external_force = Eigen::Vector3d::Zero();
+  MotionRequest last_request;
 };
 
 TEST(TaskStateMachine, WaitsForAStillHandWithGraspsInTheWorkspace) {
@@ -114,6 +116,37 @@ TEST(TaskStateMachine, HandsOverFromApproachThroughGraspAndDropToHome) {
   EXPECT_EQ(rig.fsm->graspAttempts(), 1);
   EXPECT_LT((rig.state.q - pandaHome()).cwiseAbs().maxCoeff(), rig.config.joint_goal_tolerance);
   std::printf("%s", rig.fsm->log().c_str());
+}
+
+// Holding the object low (a grasp from 45 degrees above, 0.08 m over the table), the robot lifts it straight up to
+// lift_to_z before heading for the place pose, and asks the motion to keep the held object off the table.
+TEST(TaskStateMachine, ALowGraspIsLiftedStraightUpBeforeThePlacePose) {
+  Rig rig;
+  rig.robot.setObjectWidth(0.05);
+  rig.hand = Eigen::Vector3d(0.62, 0.0, 0.26);
+  GraspCandidate g = graspAt({0.55, 0.0, 0.08});
+  g.T_base_grasp.linear() = Eigen::AngleAxisd(0.75 * M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix();  // z forward, down
+  rig.grasps = {g};
+  double lift_started = -1, min_z = 1, max_xy_drift = 0;
+  Eigen::Vector3d lift_start = Eigen::Vector3d::Zero();
+  double held_radius = -1;
+  rig.run(30, [&] {
+    const TaskState s = rig.fsm->state();
+    const Eigen::Vector3d p = rig.state.O_T_EE.translation();
+    if (s == TaskState::kDropLift) {
+      if (lift_started < 0) lift_started = rig.state.time, lift_start = p;
+      min_z = std::min(min_z, p.z());
+      max_xy_drift = std::max(max_xy_drift, (p - lift_start).head<2>().norm());
+    }
+    if (s == TaskState::kDropToPlace && held_radius < 0) held_radius = rig.last_request.held_radius;
+    return s == TaskState::kDropToPlace && rig.state.O_T_EE.translation().z() > rig.config.lift_to_z + 0.02;
+  });
+  ASSERT_GT(lift_started, 0) << rig.fsm->log() << " at " << rig.state.time;
+  EXPECT_LT(lift_start.z(), 0.2);
+  EXPECT_GT(min_z, lift_start.z() - 0.005);  // never lower than where it started
+  EXPECT_LT(max_xy_drift, 0.01);              // straight up
+  EXPECT_NE(rig.fsm->log().find("drop_lift"), std::string::npos);
+  EXPECT_EQ(held_radius, rig.config.held_clearance);
 }
 
 TEST(TaskStateMachine, ClosesAtTheGraspPoseAndRetriesAMissedGrasp) {

@@ -25,6 +25,7 @@ void fields(ConfigFields& f, EpisodeConfig& c) {
     e.field("place_hold_distance", c.place_hold_distance, 0.01, 1);
   });
   section(f, "oracle", c.oracle);
+  section(f, "feasibility", c.feasibility);
   section(f, "skeleton", c.skeleton);
   section(f, "vision", c.vision);
   fields(f, c.pipeline);

@@ -6,6 +6,7 @@
 
 #include "controller/common/config_fields.h"
 #include "controller/pipeline/pipeline_config.h"
+#include "controller/task/grasp_feasibility.h"
 #include "perception/vision/vision_stack.h"
 #include "sim/oracle/oracle_perception.h"
 #include "sim/sensors/skeleton_tracker.h"
@@ -30,6 +31,7 @@ struct EpisodeConfig {
   double tracker_noise = 0.003;          // m, the oracle's palm
   double place_hold_distance = 0.1;      // m: at opening, the object must be this close to the TCP
   OracleGraspConfig oracle;
+  FeasibilityConfig feasibility;         // which configurations can be done at all (feasibility.h)
   SkeletonTrackerConfig skeleton;        // vision: the simulated body tracker
   VisionConfig vision;
   PipelineConfig pipeline;               // the robot side

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "benchmarks/harness/episode_json.h"
+#include "benchmarks/harness/feasibility.h"
 #include "benchmarks/harness/program_version.h"
 #include "benchmarks/harness/progress_line.h"
 #include "benchmarks/harness/stored_result.h"
@@ -31,6 +32,7 @@ using Clock = std::chrono::steady_clock;
 
 struct Config {
   std::string scenario_path, scenario, method;
+  bool feasible = true;  // some grasp can be reached (feasibility.h): failures here are the method's
   std::vector<nlohmann::json> results;  // in seed order
   int successes() const {
     int n = 0;
@@ -64,10 +66,13 @@ double stddev(const std::vector<double>& v) {
 
 struct Aggregate {
   int configs = 0, episodes = 0, successes = 0;
+  int feasible_configs = 0, feasible_episodes = 0, feasible_successes = 0;
   std::vector<double> approach, total, jerk_median, speed_median, min_distance, occluded;
   std::map<std::string, int> failures;
-  void add(const nlohmann::json& r) {
+  void add(const nlohmann::json& r, bool feasible) {
     ++episodes;
+    feasible_episodes += feasible;
+    feasible_successes += feasible && r["success"].get<bool>();
     // Keys and types were checked (episodeRequiredKeys) when the file was read back.
     jerk_median.push_back(numberOrNan(r["tcp_jerk"]["median"]));
     speed_median.push_back(numberOrNan(r["tcp_speed"]["median"]));
@@ -78,7 +83,7 @@ struct Aggregate {
       approach.push_back(numberOrNan(r["approach_time_s"]));
       total.push_back(numberOrNan(r["total_time_s"]));
     } else {
-      ++failures[r["failure"].is_string() ? r["failure"].get<std::string>() : "unknown"];
+      ++failures[!feasible ? "infeasible" : r["failure"].is_string() ? r["failure"].get<std::string>() : "unknown"];
     }
   }
 };
@@ -93,26 +98,30 @@ std::string fmt(double v, int digits = 2) {
 void writeSummaries(const SuiteOptions& o, const std::vector<Config>& configs) {
   std::map<std::string, Aggregate> by_method;
   std::string per_config = "scenario,method,trials,successes,success_rate,approach_time_mean_s,approach_time_std_s,"
-                           "total_time_mean_s,total_time_std_s,jerk_median_mean\n";
+                           "total_time_mean_s,total_time_std_s,jerk_median_mean,feasible\n";
   for (const Config& c : configs) {
     Aggregate a;
-    for (const auto& r : c.results) a.add(r);
+    for (const auto& r : c.results) a.add(r, c.feasible);
     Aggregate& m = by_method[c.method];
     ++m.configs;
-    for (const auto& r : c.results) m.add(r);
+    m.feasible_configs += c.feasible;
+    for (const auto& r : c.results) m.add(r, c.feasible);
     per_config += c.scenario + "," + c.method + "," + std::to_string(a.episodes) + "," + std::to_string(a.successes) + "," +
                   fmt(a.episodes ? double(a.successes) / a.episodes : NAN, 3) + "," + fmt(mean(a.approach)) + "," +
                   fmt(stddev(a.approach)) + "," + fmt(mean(a.total)) + "," + fmt(stddev(a.total)) + "," +
-                  fmt(mean(a.jerk_median)) + "\n";
+                  fmt(mean(a.jerk_median)) + "," + (c.feasible ? "1" : "0") + "\n";
   }
   std::string csv = "method,configurations,episodes,successes,success_rate,approach_time_mean_s,approach_time_std_s,"
                     "total_time_mean_s,total_time_std_s,tcp_speed_median_mean,tcp_jerk_median_mean,min_hand_distance_mean_m,"
-                    "occluded_fraction_mean,failures\n";
+                    "occluded_fraction_mean,failures,feasible_configurations,feasible_episodes,feasible_successes,"
+                    "success_rate_feasible\n";
   std::string md = "# " + o.suite + " suite\n\nUp to " + std::to_string(o.max_trials) + " trials per configuration, until " +
                    std::to_string(o.successes) + " successes. Times over successful episodes (mean +- std), from the "
-                   "moment the human's hand reaches the handover pose.\n\n"
-                   "| method | success | approach time (s) | total time (s) | TCP speed median (m/s) | jerk median (m/s^3) | "
-                   "min hand distance (m) | occluded | failures |\n|---|---|---|---|---|---|---|---|---|\n";
+                   "moment the human's hand reaches the handover pose. Feasible: the configurations where some grasp "
+                   "has a clear IK solution at its standoff and on the line in (`handover feasibility`); failures on "
+                   "the others count as infeasible.\n\n"
+                   "| method | success | feasible: success | approach time (s) | total time (s) | TCP speed median (m/s) | jerk median (m/s^3) | "
+                   "min hand distance (m) | occluded | failures |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& name : o.methods) {
     const auto it = by_method.find(name);
     if (it == by_method.end()) continue;
@@ -120,12 +129,17 @@ void writeSummaries(const SuiteOptions& o, const std::vector<Config>& configs) {
     std::string failures;
     for (const auto& [f, n] : a.failures) failures += (failures.empty() ? "" : " ") + f + ":" + std::to_string(n);
     const double rate = a.episodes ? double(a.successes) / a.episodes : NAN;
+    const double feasible_rate = a.feasible_episodes ? double(a.feasible_successes) / a.feasible_episodes : NAN;
     csv += name + "," + std::to_string(a.configs) + "," + std::to_string(a.episodes) + "," + std::to_string(a.successes) + "," +
            fmt(rate, 3) + "," + fmt(mean(a.approach)) + "," + fmt(stddev(a.approach)) + "," + fmt(mean(a.total)) + "," +
            fmt(stddev(a.total)) + "," + fmt(mean(a.speed_median), 3) + "," + fmt(mean(a.jerk_median), 3) + "," +
-           fmt(mean(a.min_distance), 3) + "," + fmt(mean(a.occluded), 3) + "," + failures + "\n";
+           fmt(mean(a.min_distance), 3) + "," + fmt(mean(a.occluded), 3) + "," + failures + "," +
+           std::to_string(a.feasible_configs) + "," + std::to_string(a.feasible_episodes) + "," +
+           std::to_string(a.feasible_successes) + "," + fmt(feasible_rate, 3) + "\n";
     md += "| " + name + " | " + fmt(100 * rate, 1) + "% (" + std::to_string(a.successes) + "/" + std::to_string(a.episodes) +
-          ") | " + fmt(mean(a.approach)) + " +- " + fmt(stddev(a.approach)) + " | " + fmt(mean(a.total)) + " +- " +
+          ") | " + fmt(100 * feasible_rate, 1) + "% (" + std::to_string(a.feasible_successes) + "/" +
+          std::to_string(a.feasible_episodes) + " in " + std::to_string(a.feasible_configs) + "/" + std::to_string(a.configs) +
+          " configurations) | " + fmt(mean(a.approach)) + " +- " + fmt(stddev(a.approach)) + " | " + fmt(mean(a.total)) + " +- " +
           fmt(stddev(a.total)) + " | " + fmt(mean(a.speed_median), 3) + " | " + fmt(mean(a.jerk_median), 3) + " | " +
           fmt(mean(a.min_distance), 3) + " | " + fmt(mean(a.occluded), 3) + " | " + failures + " |\n";
   }
@@ -169,8 +183,10 @@ SuiteReport runSuite(const SuiteOptions& options, const EpisodeConfig& config) {
     scenarios.back().checkTimesWithin(config.time_limit_s);  // every scenario checked before any episode
     checkScenarioClearOfRobot(scenarios.back());
   }
-  for (const Scenario& s : scenarios)
-    for (const std::string& m : o.methods) configs.push_back({s.source, s.name, m, {}});
+  for (const Scenario& s : scenarios) {
+    const bool feasible = scenarioFeasibility(s, config).feasible;
+    for (const std::string& m : o.methods) configs.push_back({s.source, s.name, m, feasible, {}});
+  }
 
   SuiteReport report;
   // Reuse finished episodes, in seed order, as far as they go; refuse a folder of another configuration

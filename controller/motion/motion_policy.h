@@ -22,6 +22,9 @@ class MotionPolicy {
   // Start from the robot's commanded state (also after another policy drove the arm).
   virtual void reset(const RobotState& state) = 0;
   virtual JointVelocities update(const RobotState& state, const MotionRequest& request, const MotionObstacles& obstacles) = 0;
+  // True after the update that found no configuration reaching any of the pose goals (a policy that checks):
+  // the task gives up on them instead of waiting for its stall watch.
+  virtual bool goalsUnreachable() const { return false; }
 };
 
 }  // namespace handover

@@ -12,6 +12,7 @@ struct MotionRequest {
   std::vector<Pose> tcp_goals;  // kPoseGoals (one, or the goal set), kLine (the line's end)
   Vec7 q_goal = Vec7::Zero();   // kJointGoal
   bool avoid_hand = true;       // the hand and occlusion costs apply (not while grasping)
+  double held_radius = -1;      // m: carrying the object, a ball this size at the TCP keeps off the table
 };
 
 }  // namespace handover

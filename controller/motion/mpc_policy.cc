@@ -4,15 +4,19 @@
 
 namespace handover {
 
-MpcPolicy::MpcPolicy(Mppi& mppi, const KinematicChain& chain, const ReactiveConfig& line_config,
-                     const LineProposalConfig& proposal, const Vec7& q_home, double robot_period)
-    : mpc_(mppi, chain.limits(), robot_period), line_(chain, line_config, q_home, robot_period) {
+MpcPolicy::MpcPolicy(Mppi& mppi, const KinematicChain& chain, const CollisionModel& collision,
+                     const ReactiveConfig& line_config, const LineProposalConfig& proposal,
+                     const BranchGuideConfig& guide, double line_in_m, double occlusion_radius, const Vec7& q_home,
+                     double robot_period)
+    : mpc_(mppi, chain.limits(), robot_period), line_(chain, line_config, q_home, robot_period),
+      guide_(chain, collision, guide, line_in_m, occlusion_radius) {
   mpc_.setProposer(lineProposer(chain, mppi.config().dt, proposal));
 }
 
 void MpcPolicy::reset(const RobotState& state) {
   mpc_.reset(state);
   line_.reset(state);
+  guide_.reset();
   mpc_active_ = false;
 }
 
@@ -24,13 +28,19 @@ JointVelocities MpcPolicy::update(const RobotState& state, const MotionRequest& 
   mpc_active_ = use_mpc;
   if (!use_mpc) return line_.update(state, request, obstacles);
   MpcGoals goals;
-  if (request.kind == MotionRequest::Kind::kPoseGoals) goals.tcp_goals = request.tcp_goals;
-  else goals.q_goal = request.q_goal;
+  if (request.kind == MotionRequest::Kind::kPoseGoals) {
+    if (const std::optional<Vec7> detour = guide_.update(state.time, state.q, request.tcp_goals, obstacles)) goals.q_goal = *detour;
+    else goals.tcp_goals = request.tcp_goals;
+  } else {
+    guide_.reset();
+    goals.q_goal = request.q_goal;
+  }
   if (request.avoid_hand) {
     goals.hand = obstacles.hand;
     goals.camera = obstacles.hand ? obstacles.camera : std::nullopt;
   }
   goals.table = obstacles.table;
+  goals.held_radius = request.held_radius;
   return mpc_.update(goals);
 }
 

@@ -24,6 +24,7 @@ void PreparedGoals<S>::prepare(const MpcGoals& g) {
   has_camera = g.camera.has_value();
   if (has_camera)
     for (int r = 0; r < 3; ++r) camera[r] = static_cast<S>((*g.camera)[r]);
+  held_radius = static_cast<S>(g.held_radius);
   has_table = g.table.has_value();
   if (has_table)
     for (int r = 0; r < 3; ++r) {

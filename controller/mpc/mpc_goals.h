@@ -14,6 +14,7 @@ struct MpcGoals {
   std::optional<SphereObstacle> hand;     // the human hand
   std::optional<Eigen::Vector3d> camera;  // camera origin: the occlusion capsule runs from it to the hand
   std::optional<BoxObstacle> table;
+  double held_radius = -1;                // m around the TCP kept from the table: a held object (-1: none)
 };
 
 // The goals flattened to fixed-size arrays of the rollout's scalar type, prepared once per iteration.
@@ -31,6 +32,7 @@ struct PreparedGoals {
   S camera[3];
   bool has_table = false;
   S table_c[3], table_h[3];
+  S held_radius = S(-1);
 
   void prepare(const MpcGoals& g);
 };

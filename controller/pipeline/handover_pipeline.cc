@@ -42,7 +42,10 @@ HandoverPipeline::HandoverPipeline(const PipelineConfig& config, const Method& m
     MppiConfig mppi_config = config.mppi;
     mppi_config.seed = seed;
     mppi_ = std::make_unique<Mppi>(chain, collision, mppi_config, config.costs);
-    policy_ = std::make_unique<MpcPolicy>(*mppi_, chain, config.reactive, config.proposal, q_home, dt);
+    policy_ = std::make_unique<MpcPolicy>(*mppi_, chain, collision, config.reactive, config.proposal, config.branch_guide,
+                                          config.task.standoff_m,
+                                          config.costs.occlusion.enabled ? config.costs.occlusion.params.radius : -1.0,
+                                          q_home, dt);
   } else {
     policy_ = std::make_unique<ReactivePolicy>(chain, config.reactive, q_home, dt, &collision);
   }
@@ -86,6 +89,7 @@ ReturnType HandoverPipeline::update(const RobotState& state) {
     ScopedTimer timer(*ms_motion_);
     command = policy_->update(state, request_, obstacles_);
   }
+  if (policy_->goalsUnreachable()) task_->giveUpOnTarget(state.time, "no configuration reaches it");
   return robot_.write(command);
 }
 

@@ -6,6 +6,7 @@ void fields(ConfigFields& f, PipelineConfig& c) {
   section(f, "mppi", c.mppi);
   section(f, "costs", c.costs);
   section(f, "proposal", c.proposal);
+  section(f, "branch_guide", c.branch_guide);
   section(f, "task", c.task);
   section(f, "selection", c.selection);
   section(f, "reactive", c.reactive);

@@ -2,6 +2,7 @@
 // Everything the handover pipeline's modules are configured with, with defaults; one section each in a
 // config file (scenes/config/defaults.yaml lists every key at its default).
 #include "controller/common/config_fields.h"
+#include "controller/motion/branch_guide.h"
 #include "controller/motion/line_proposal.h"
 #include "controller/motion/reactive_policy.h"
 #include "controller/mpc/cost_factory.h"
@@ -16,13 +17,14 @@ struct PipelineConfig {
   MppiConfig mppi;
   CostsConfig costs;
   LineProposalConfig proposal;       // the MPC's straight-line guess
+  BranchGuideConfig branch_guide;    // the MPC's joint-space detours to goals it cannot reach from where it is
   TaskConfig task;
   GraspSelectionConfig selection;
   ReactiveConfig reactive;           // the baseline's motion, and every method's Grasp lines
   ForceThresholdConfig contact;
   double hand_sphere_radius = 0.07;  // m: the tracked hand as an obstacle sphere
 };
-// Sections mppi, costs, proposal, task, selection, reactive, contact, obstacles.
+// Sections mppi, costs, proposal, branch_guide, task, selection, reactive, contact, obstacles.
 void fields(ConfigFields& f, PipelineConfig& c);
 
 }  // namespace handover

@@ -17,6 +17,7 @@ const char* taskStateName(TaskState s) {
     case TaskState::kGraspForward: return "grasp_forward";
     case TaskState::kGraspClose: return "grasp_close";
     case TaskState::kGraspRetreat: return "grasp_retreat";
+    case TaskState::kDropLift: return "drop_lift";
     case TaskState::kDropToPlace: return "drop_to_place";
     case TaskState::kDropOpen: return "drop_open";
     case TaskState::kDropHome: return "drop_home";
@@ -49,6 +50,8 @@ void fields(ConfigFields& f, TaskConfig& c) {
   f.field("max_goal_set", c.max_goal_set, 1, 64);
   f.field("goal_set_separation", c.goal_set_separation, 0, 1);
   f.field("place_position", c.place_position, -2, 2);
+  f.field("lift_to_z", c.lift_to_z, 0, 1);
+  f.field("held_clearance", c.held_clearance, 0, 0.5);
   f.field("joint_goal_tolerance", c.joint_goal_tolerance, 1e-4, 1);
   f.field("open_width", c.open_width, 0.01, 0.08);
   f.require((c.workspace_min.array() < c.workspace_max.array()).all(), "workspace_min", "must be below workspace_max");
@@ -142,6 +145,18 @@ void TaskStateMachine::onGrasps(double t, const std::vector<GraspCandidate>& all
   else if (no_grasp_since_ < 0) no_grasp_since_ = t;
 }
 
+void TaskStateMachine::giveUpOnTarget(double t, const std::string& why) {
+  if (state_ != TaskState::kApproach || !target_) return;
+  for (const GraspCandidate& g : config_.goal_set ? ranked_ : std::vector<GraspCandidate>{*target_})
+    avoided_.emplace_back(g.id, t + config_.avoid_grasp_s);
+  log_ += std::to_string(t).substr(0, 6) + " gives up on grasp " + std::to_string(target_->id) + ": " + why + "\n";
+  target_.reset();
+  if (config_.goal_set) ranked_.clear();
+  selector_.reset();
+  best_approach_distance_ = 1e9;
+  approach_progress_at_ = t;
+}
+
 double TaskStateMachine::presentedWithoutGrasp(double t) const {
   return handPresented(t) && no_grasp_since_ >= 0 ? t - no_grasp_since_ : 0.0;
 }
@@ -202,12 +217,7 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
         approach_progress_at_ = t;
       }
       if (!reached_grasp && t - approach_progress_at_ > config_.approach_stall_s) {
-        for (const GraspCandidate& g : goals) avoided_.emplace_back(g.id, t + config_.avoid_grasp_s);
-        log_ += std::to_string(t).substr(0, 6) + " gives up on grasp " + std::to_string(target_->id) + "\n";
-        target_.reset();
-        selector_.reset();
-        best_approach_distance_ = 1e9;
-        approach_progress_at_ = t;
+        giveUpOnTarget(t, "no closer in " + std::to_string(config_.approach_stall_s).substr(0, 4) + " s");
         break;
       }
       if (reached_grasp) {
@@ -254,13 +264,23 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
           enter(TaskState::kApproach, t);
         } else {
           times_.retreat_done = t;
-          enter(TaskState::kDropToPlace, t);
+          lift_pose_ = T;
+          lift_pose_.translation().z() = std::max(T.translation().z(), config_.lift_to_z);
+          enter(T.translation().z() < config_.lift_to_z - 0.01 ? TaskState::kDropLift : TaskState::kDropToPlace, t);
         }
       }
       break;
     }
 
+    case TaskState::kDropLift:
+      line(lift_pose_);
+      if (lineStalled(t, (T.translation() - lift_pose_.translation()).norm()) ||
+          (T.translation() - lift_pose_.translation()).norm() < 0.01)
+        enter(TaskState::kDropToPlace, t);
+      break;
+
     case TaskState::kDropToPlace:
+      m.held_radius = config_.held_clearance;
       if (jointGoal(q_place_)) {
         gripper_.move(config_.open_width, config_.close_speed);
         times_.placed = t;

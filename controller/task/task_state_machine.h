@@ -28,7 +28,7 @@
 
 namespace handover {
 
-enum class TaskState { kWait, kApproach, kGraspForward, kGraspClose, kGraspRetreat, kDropToPlace, kDropOpen, kDropHome, kDone };
+enum class TaskState { kWait, kApproach, kGraspForward, kGraspClose, kGraspRetreat, kDropLift, kDropToPlace, kDropOpen, kDropHome, kDone };
 const char* taskStateName(TaskState s);
 
 struct TaskConfig {
@@ -61,6 +61,10 @@ struct TaskConfig {
   // heading for two near-equal goals lands between them. Each kept grasp enters with both its flips.
   double goal_set_separation = 0.06;
   Eigen::Vector3d place_position{0.30, -0.45, 0.30};  // TCP, pointing down, above the table beside the robot
+  // Holding the object lower than this (m, TCP), the robot first lifts it straight up to this height: the
+  // joint-space way to the place pose from a low grasp swept the object through the table.
+  double lift_to_z = 0.25;
+  double held_clearance = 0.2;   // m: carrying it to the place pose, the TCP keeps this far from the table
   double joint_goal_tolerance = 0.06;  // rad, max over joints
   double open_width = 0.08;
 };
@@ -86,6 +90,9 @@ class TaskStateMachine {
   void onHand(const HandObservation& hand);
   // One robot period: returns the motion for this period.
   MotionRequest update(const RobotState& robot);
+  // In Approach: drop the target (with the goal set, every goal) for avoid_grasp_s, as the stall watch does;
+  // `why` goes to the log. Elsewhere nothing.
+  void giveUpOnTarget(double t, const std::string& why);
 
   TaskState state() const { return state_; }
   int graspAttempts() const { return attempts_; }
@@ -121,6 +128,7 @@ class TaskStateMachine {
   std::optional<GraspCandidate> target_;        // the grasp being approached or executed
   double no_grasp_since_ = -1;
   Pose grasp_pose_, standoff_pose_;             // frozen for the blocking Grasp
+  Pose lift_pose_;                              // Drop: straight up from the end of the retreat
   double best_line_distance_ = 0, line_progress_at_ = 0;  // the straight line's stall watch
   double best_approach_distance_ = 1e9, approach_progress_at_ = 0;  // the approach's stall watch
   std::vector<std::pair<int, double>> avoided_;  // grasp ids given up on, until when

@@ -30,6 +30,18 @@ oracle:
     around: 12                     # approach directions around round parts
     max_grasps: 200
 
+# Which configurations can be done at all (`handover feasibility`, the `feasible` column of a suite):
+# a grasp whose standoff has an IK solution inside the joint limits, the straight line in to the grasp
+# tracked by IK, every configuration clear of the table, the human hand and the arm itself.
+feasibility:
+  random_seeds: 48                 # IK starts spread over the joint ranges, besides the current configuration and home
+  seed: 1
+  line_step: 0.01                  # m between checked configurations on the line in
+  clearance: 0                     # m between the robot's spheres and the table or the hand
+  limit_margin: 0.01               # rad kept from each joint limit
+  position_tolerance: 0.0001       # m and degrees from each pose that count as at it
+  angle_tolerance_deg: 0.06
+
 # Vision: the simulated body tracker (Azure Kinect body tracking as a sensor model).
 skeleton:
   bias: 0.008                      # m per axis, fixed per episode and joint
@@ -127,6 +139,20 @@ proposal:
   damping: 0.05                    # damped least squares lambda
   acceleration_fraction: 0.5       # of the joints' acceleration limits
 
+# The MPC's detours: pose goals that IK from the arm's configuration does not reach inside the joint limits
+# (clear of the hand sphere and the table) become a joint goal, the nearest clear IK solution from seeded
+# starts, until the arm is within arrive_rad of it.
+branch_guide:
+  enabled: true
+  check_period_s: 0.2              # s between checks
+  arrive_rad: 0.3                  # rad, max over joints: then the pose goals again
+  detour_stall_s: 2                # s: a detour that gets no closer by progress_rad in this long is blocked,
+  progress_rad: 0.05               # rad (max over joints): its goals are given up
+  limit_margin: 0.15               # rad inside the joint limits
+  random_seeds: 48                 # IK starts spread over the joint ranges
+  position_tolerance: 0.02         # m and degrees from a goal that count as reaching it (the task takes a
+  angle_tolerance_deg: 10          # standoff within 3 cm and 20 degrees)
+
 # The task state machine (Wait, Approach, Grasp, Drop).
 task:
   standoff_m: 0.15
@@ -152,6 +178,8 @@ task:
   max_goal_set: 8
   goal_set_separation: 0.06        # m between goal-set grasps
   place_position: [0.3, -0.45, 0.3]   # TCP pointing down, base frame, m
+  lift_to_z: 0.25                  # m: holding the object lower (TCP), lift it straight up to here before the place pose
+  held_clearance: 0.2              # m: carrying the object to the place pose, the MPC keeps the TCP this far from the table
   joint_goal_tolerance: 0.06       # rad, max over joints
   open_width: 0.08                 # m
 

@@ -10,6 +10,7 @@
 #include "perception/grasp_source.h"
 #include "perception/hand_observation.h"
 #include "sim/oracle/antipodal_grasps.h"
+#include "sim/oracle/open_gripper_clearance.h"
 #include "sim/mujoco/handover_world.h"
 #include "sim/scenario/shape_distance.h"
 
@@ -25,6 +26,7 @@ struct OracleGraspConfig {
   // at least this (top-down grasps have 0).
   double min_outward_approach = -0.2;
   GraspSamplingConfig sampling;
+  OpenGripperLimits limits() const { return {hand_clearance, table_clearance, min_outward_approach}; }
 };
 void fields(ConfigFields& f, OracleGraspConfig& c);
 
@@ -40,9 +42,7 @@ class OracleGraspSource final : public GraspSource {
   OracleGraspConfig config_;
   GripperGeometry gripper_;
   std::vector<ObjectGrasp> grasps_;
-  std::vector<Eigen::Vector3d> gripper_points_;
-  Eigen::Vector3d points_centre_ = Eigen::Vector3d::Zero();  // a ball around gripper_points_
-  double points_radius_ = 0;
+  OpenGripperClearance clearance_;
   PosedHand hand_;
   std::mt19937_64 rng_;
 };

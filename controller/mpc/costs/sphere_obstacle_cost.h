@@ -71,7 +71,9 @@ class SphereObstacleCost final : public CostTermT<SphereObstacleCost<Shape>> {
         }
       }
     }
-    if (c_.tcp_radius >= 0) sum = sum + simd::vmax(static_cast<S>(c_.tcp_radius) + margin - Shape::distance(k.tcp_p, P), V{});
+    // The TCP point: the fingers carry no spheres, and a held object hangs from it (Shape::held).
+    const S tcp_radius = std::max(static_cast<S>(c_.tcp_radius), Shape::held(g));
+    if (tcp_radius >= 0) sum = sum + simd::vmax(tcp_radius + margin - Shape::distance(k.tcp_p, P), V{});
     cost = cost + sum * static_cast<S>(c_.weight);
   }
 
@@ -94,6 +96,9 @@ struct TableShape {
   }
   template <typename S>
   static S size(const Params<S>&) { return S(0); }
+  // A held object keeps this far (m) from the table around the TCP (negative: nothing held).
+  template <typename S>
+  static S held(const PreparedGoals<S>& g) { return g.held_radius; }
   template <typename V, typename S>
   static V near2(const V p[3], const Params<S>& P) { return geometry::boxOutsideDistance2(p, P.c, P.h); }
   template <typename V, typename S>
@@ -115,6 +120,8 @@ struct HandShape {
   Params<S> params(const PreparedGoals<S>& g) const { return {{g.hand_c[0], g.hand_c[1], g.hand_c[2]}, g.hand_r}; }
   template <typename S>
   static S size(const Params<S>& P) { return P.r; }
+  template <typename S>
+  static S held(const PreparedGoals<S>&) { return S(-1); }
   template <typename V, typename S>
   static V near2(const V p[3], const Params<S>& P) {
     const V dx = p[0] - P.c[0], dy = p[1] - P.c[1], dz = p[2] - P.c[2];
@@ -144,6 +151,8 @@ struct OcclusionShape {
   }
   template <typename S>
   static S size(const Params<S>& P) { return P.radius; }
+  template <typename S>
+  static S held(const PreparedGoals<S>&) { return S(-1); }
   template <typename V, typename S>
   static V near2(const V p[3], const Params<S>& P) { return P.segment.distance2(p); }
   // The distance to the segment's line: no clamping, and never more than to the segment.

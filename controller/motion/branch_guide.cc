@@ -1,0 +1,121 @@
+#include "controller/motion/branch_guide.h"
+
+#include <limits>
+
+#include "controller/geometry/primitive_distance.h"
+
+namespace handover {
+namespace {
+
+FeasibilityConfig searchConfig(const BranchGuideConfig& c) {
+  FeasibilityConfig f;
+  f.random_seeds = c.random_seeds;
+  f.limit_margin = c.limit_margin;
+  f.position_tolerance = c.position_tolerance;
+  f.angle_tolerance_deg = c.angle_tolerance_deg;
+  return f;
+}
+
+}  // namespace
+
+void fields(ConfigFields& f, BranchGuideConfig& c) {
+  f.field("enabled", c.enabled);
+  f.field("check_period_s", c.check_period_s, 0.001, 10);
+  f.field("arrive_rad", c.arrive_rad, 0.01, 3);
+  f.field("detour_stall_s", c.detour_stall_s, 0.1, 60);
+  f.field("progress_rad", c.progress_rad, 0, 1);
+  f.field("limit_margin", c.limit_margin, 0, 0.5);
+  f.field("random_seeds", c.random_seeds, 0, 10000);
+  f.field("position_tolerance", c.position_tolerance, 1e-6, 0.1);
+  f.field("angle_tolerance_deg", c.angle_tolerance_deg, 1e-3, 30);
+}
+
+BranchGuide::BranchGuide(const KinematicChain& chain, const CollisionModel& collision, const BranchGuideConfig& config,
+                         double line_in_m, double occlusion_radius)
+    : config_(config), feasibility_(chain, collision, searchConfig(config)), line_in_m_(line_in_m),
+      occlusion_radius_(occlusion_radius) {}
+
+void BranchGuide::reset() {
+  target_.reset();
+  checked_at_ = -1e9;
+  unreachable_ = false;
+}
+
+std::optional<Vec7> BranchGuide::update(double t, const Vec7& q, const std::vector<Pose>& goals, const MotionObstacles& obstacles) {
+  unreachable_ = false;
+  if (!config_.enabled || goals.empty()) return std::nullopt;
+  if (target_) {
+    const double left = (q - *target_).cwiseAbs().maxCoeff();
+    if (left < config_.arrive_rad) {
+      target_.reset();
+    } else if (left < best_left_ - config_.progress_rad) {
+      best_left_ = left;
+      progress_at_ = t;
+    } else if (t - progress_at_ > config_.detour_stall_s) {
+      // The MPC does not get there (the way is blocked): these goals are given up.
+      target_.reset();
+      unreachable_ = true;
+      checked_at_ = t;
+      return std::nullopt;
+    }
+  }
+  if (t - checked_at_ < config_.check_period_s) return target_;
+  checked_at_ = t;
+  const EnvironmentDistance table = [&](const Eigen::Vector3d& p) {
+    if (!obstacles.table) return std::numeric_limits<double>::infinity();
+    Pose T = Pose::Identity();
+    T.translation() = obstacles.table->centre;
+    return geometry::boxDistance(T, obstacles.table->half_extents, p);
+  };
+  // The standoff clear of the hand; the line in goes to the object in the hand (as Grasp does, it keeps
+  // clear of the table only).
+  const EnvironmentDistance environment = [&](const Eigen::Vector3d& p) {
+    double d = table(p);
+    if (obstacles.hand) d = std::min(d, (p - obstacles.hand->centre).norm() - obstacles.hand->radius);
+    return d;
+  };
+  // The camera's view of the hand (the MPC's occlusion capsule) is a cost, not a wall: it only ranks
+  // the configurations a detour may head for.
+  const bool view = obstacles.hand && obstacles.camera && occlusion_radius_ > 0;
+  auto inView = [&](const Vec7& qq) {
+    return view && !feasibility_.collision(qq, [&](const Eigen::Vector3d& p) {
+                                  return geometry::capsuleDistance(*obstacles.camera, obstacles.hand->centre, occlusion_radius_, p);
+                                }).empty();
+  };
+  auto grasp = [&](const Pose& standoff) {  // the goals are standoffs: the grasp is line_in_m ahead
+    Pose G = standoff;
+    G.translation() += line_in_m_ * standoff.linear().col(2);
+    return G;
+  };
+  // Heading somewhere: keep going while that configuration still reaches a goal (the goals move with
+  // the hand; IK from it follows them).
+  const Vec7 from = target_ ? *target_ : q;
+  for (const Pose& goal : goals) {
+    const GraspReach r = feasibility_.check(grasp(goal), line_in_m_, environment, table, from, false);
+    if (r.feasible) {
+      if (target_) target_ = r.q_standoff;
+      return target_;
+    }
+  }
+  // No goal from here: the nearest clear configuration at any goal, one out of the camera's view first.
+  std::optional<Vec7> best;
+  bool best_in_view = true;
+  for (const Pose& goal : goals)
+    for (const Vec7& s : feasibility_.clearStandoffs(grasp(goal), line_in_m_, environment, table, q)) {
+      const bool in_view = inView(s);
+      if (!best || (best_in_view && !in_view) || (in_view == best_in_view && (s - q).norm() < (*best - q).norm())) {
+        best = s;
+        best_in_view = in_view;
+      }
+    }
+  if (best) {
+    ++detours_;
+    best_left_ = (q - *best).cwiseAbs().maxCoeff();
+    progress_at_ = t;
+  }
+  unreachable_ = !best;
+  target_ = best;
+  return target_;
+}
+
+}  // namespace handover

@@ -1,0 +1,62 @@
+#pragma once
+// Which way the MPC takes to its pose goals. MPPI descends the pose cost from where the arm is, over a
+// 1.95 s horizon; a goal that no configuration near the arm's reaches inside the joint limits is a local
+// minimum it cannot leave (measured, location_pepper_bottle_center_cap: 2 cm from the standoff and 57
+// degrees off it with joints 4 and 6 at their limits; the nearest clear IK solution is 4.7 rad away and the
+// pose cost rises from 99 to 176 on the straight joint line there). Every `check_period_s` the guide
+// asks whether IK from the arm's configuration reaches some goal inside the limits clear of the hand and the
+// table, and from there the grasp along the straight line in clear of the table; when none does, it finds the nearest clear solution from seeded starts (GraspFeasibility) and
+// the MPC heads there as a joint goal (its joint-goal cost, as for going home, with every collision cost)
+// until within `arrive_rad` of it on every joint; then the pose goals again. Configurations out of the
+// camera's view of the hand (the occlusion capsule) are preferred. No configuration, or a detour that
+// stops getting closer, makes the goals unreachable: the task gives them up.
+#include <optional>
+#include <vector>
+
+#include "controller/common/config_fields.h"
+#include "controller/motion/motion_policy.h"
+#include "controller/task/grasp_feasibility.h"
+
+namespace handover {
+
+struct BranchGuideConfig {
+  bool enabled = true;
+  double check_period_s = 0.2; // between checks
+  double arrive_rad = 0.3;     // max over joints: the pose goals take over this close to the configuration
+  double detour_stall_s = 2.0; // a detour that gets no closer by progress_rad (max over joints) in this long
+  double progress_rad = 0.05;  // is blocked: its goals are given up
+  double limit_margin = 0.15;  // rad inside the joint limits (the MPC's joint-limit cost starts 5% inside)
+  int random_seeds = 48;       // IK starts spread over the joint ranges (seeded)
+  // A configuration this close to a goal reaches it: the task takes a standoff within 3 cm and 20 degrees.
+  double position_tolerance = 0.02;  // m
+  double angle_tolerance_deg = 10;
+};
+void fields(ConfigFields& f, BranchGuideConfig& c);
+
+class BranchGuide {
+ public:
+  // `chain` and `collision` must outlive the guide. Each goal is a standoff `line_in_m` back from its grasp
+  // (the task's standoff_m): the straight line in must be clear of the table too. With obstacles' camera
+  // and `occlusion_radius` > 0, detours prefer standoffs out of the capsule from the camera to the hand.
+  BranchGuide(const KinematicChain& chain, const CollisionModel& collision, const BranchGuideConfig& config,
+              double line_in_m, double occlusion_radius);
+
+  void reset();
+  // Each control period (time t): the configuration to head for, or nullopt to follow the pose goals.
+  std::optional<Vec7> update(double t, const Vec7& q, const std::vector<Pose>& goals, const MotionObstacles& obstacles);
+  int detours() const { return detours_; }  // how often a configuration was chosen
+  // The last update found no clear configuration at any goal, or a blocked detour (true for that update).
+  bool unreachable() const { return unreachable_; }
+
+ private:
+  BranchGuideConfig config_;
+  GraspFeasibility feasibility_;
+  double line_in_m_, occlusion_radius_;
+  std::optional<Vec7> target_;
+  double checked_at_ = -1e9;
+  double best_left_ = 0, progress_at_ = 0;  // the detour's progress
+  int detours_ = 0;
+  bool unreachable_ = false;
+};
+
+}  // namespace handover

@@ -1,0 +1,107 @@
+// The MPC's branch guide: goals IK reaches from the arm's configuration are left to the MPC; from the
+// configuration location_pepper_bottle_center_cap's MPC stalled in (joints 4 and 6 at their limits, 57
+// degrees off), it heads for a clear configuration at a goal and hands back on arrival; a goal out of
+// reach is reported once per check.
+#include <gtest/gtest.h>
+
+#include "controller/motion/branch_guide.h"
+#include "controller/robot/panda_constants.h"
+
+namespace handover {
+namespace {
+
+const std::string kScenes = HANDOVER_TEST_SCENES_DIR;
+
+Pose pose(const std::vector<double>& rows) {  // 3 x 4, row major
+  Pose T = Pose::Identity();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) T.matrix()(r, c) = rows[4 * r + c];
+  return T;
+}
+
+class Guide : public ::testing::Test {
+ protected:
+  Guide()
+      : chain_(KinematicChain::fromUrdfFile(kScenes + "/panda/panda.urdf")),
+        collision_(CollisionModel::fromYamlFile(kScenes + "/panda/collision_spheres.yaml", chain_)) {
+    obstacles_.table = BoxObstacle{Eigen::Vector3d(0.35, 0, -0.025), Eigen::Vector3d(0.5, 0.6, 0.025)};
+    obstacles_.hand = SphereObstacle{Eigen::Vector3d(0.600, 0.002, 0.299), 0.07};
+  }
+  KinematicChain chain_;
+  CollisionModel collision_;
+  MotionObstacles obstacles_;
+};
+
+TEST_F(Guide, GoalsReachableFromHereAreLeftToTheMpc) {
+  BranchGuide guide(chain_, collision_, {}, 0.15, 0.05);
+  Vec7 q = pandaHome();
+  q[0] += 0.4;
+  q[3] += 0.3;
+  const std::vector<Pose> goals{chain_.tipPose(q)};
+  EXPECT_FALSE(guide.update(0.0, pandaHome(), goals, obstacles_));
+  EXPECT_FALSE(guide.unreachable());
+  EXPECT_EQ(guide.detours(), 0);
+}
+
+TEST_F(Guide, FromTheStallItHeadsForAClearConfigurationAtAGoalAndHandsBackOnArrival) {
+  BranchGuideConfig config;
+  BranchGuide guide(chain_, collision_, config, 0.15, 0.05);
+  // Recorded at 9 s of location_pepper_bottle_center_cap, mpc, seed 1, oracle (before the guide).
+  Vec7 stall;
+  stall << 0.197071446, 0.0924254866, -0.198693817, -2.89178089, -0.0390785047, 3.56188132, 0.701615615;
+  const std::vector<Pose> goals{
+      pose({0.00740611858, 0.0170794958, 0.999826705, 0.448827619, -0.0116570224, -0.999784713, 0.0171651267,
+            -0.00112034885, 0.999904627, -0.0117821293, -0.00720542807, 0.165848421}),
+      pose({-0.00740611858, -0.0170794958, 0.999826705, 0.448827619, 0.0116570224, 0.999784713, 0.0171651267,
+            -0.00112034885, -0.999904627, 0.0117821293, -0.00720542807, 0.165848421})};
+  const std::optional<Vec7> detour = guide.update(9.0, stall, goals, obstacles_);
+  ASSERT_TRUE(detour);
+  EXPECT_EQ(guide.detours(), 1);
+  EXPECT_FALSE(guide.unreachable());
+  // At a goal, within the tolerance the task's standoff check leaves (3 cm, 20 degrees).
+  const Pose T = chain_.tipPose(*detour);
+  bool at_goal = false;
+  for (const Pose& g : goals)
+    at_goal = at_goal || ((T.translation() - g.translation()).norm() <= config.position_tolerance + 1e-9 &&
+                          Eigen::AngleAxisd(T.linear().transpose() * g.linear()).angle() <= config.angle_tolerance_deg * M_PI / 180 + 1e-9);
+  EXPECT_TRUE(at_goal);
+  const JointLimits& L = chain_.limits();
+  EXPECT_TRUE((detour->array() >= L.q_min.array() + config.limit_margin - 1e-6).all());
+  EXPECT_TRUE((detour->array() <= L.q_max.array() - config.limit_margin + 1e-6).all());
+  EXPECT_GT((*detour - stall).cwiseAbs().maxCoeff(), 1.0);  // another branch, not a nudge
+  // Between checks the same configuration; on the way (not yet within arrive_rad) still it.
+  EXPECT_EQ(*guide.update(9.1, stall, goals, obstacles_), *detour);
+  const Vec7 halfway = 0.5 * (stall + *detour);
+  const std::optional<Vec7> still = guide.update(9.3, halfway, goals, obstacles_);
+  ASSERT_TRUE(still);
+  EXPECT_LT((*still - *detour).norm(), 0.05);
+  // Within arrive_rad of it: the pose goals again.
+  const Vec7 near = *detour + Vec7::Constant(0.5 * config.arrive_rad);
+  EXPECT_FALSE(guide.update(9.6, near, goals, obstacles_));
+  EXPECT_EQ(guide.detours(), 1);
+}
+
+TEST_F(Guide, AGoalOutOfReachIsReportedOncePerCheck) {
+  BranchGuide guide(chain_, collision_, {}, 0.15, 0.05);
+  Pose far = chain_.tipPose(pandaHome());
+  far.translation() = Eigen::Vector3d(1.4, 0, 0.3);
+  EXPECT_FALSE(guide.update(0.0, pandaHome(), {far}, obstacles_));
+  EXPECT_TRUE(guide.unreachable());
+  EXPECT_FALSE(guide.update(0.1, pandaHome(), {far}, obstacles_));
+  EXPECT_FALSE(guide.unreachable());  // no check in between
+  guide.update(0.25, pandaHome(), {far}, obstacles_);
+  EXPECT_TRUE(guide.unreachable());
+}
+
+TEST_F(Guide, DisabledItLeavesEveryGoalToTheMpc) {
+  BranchGuideConfig config;
+  config.enabled = false;
+  BranchGuide guide(chain_, collision_, config, 0.15, 0.05);
+  Pose far = chain_.tipPose(pandaHome());
+  far.translation() = Eigen::Vector3d(1.4, 0, 0.3);
+  EXPECT_FALSE(guide.update(0.0, pandaHome(), {far}, obstacles_));
+  EXPECT_FALSE(guide.unreachable());
+}
+
+}  // namespace
+}  // namespace handover

@@ -1,0 +1,71 @@
+// The MPC converges where it used to stall (oracle perception, whole episodes): location_pepper_bottle_center_cap
+// and location_cracker_box_center_top timed out with zero grasp attempts for mpc (their grasps' standoffs
+// reachable only in another branch of the arm's configurations), and two scenarios of our own with the
+// cracker box held low by its top and turned 45 degrees. With the branch guide off, one of them stalls again.
+#include <gtest/gtest.h>
+
+#include "benchmarks/harness/episode_json.h"
+#include "benchmarks/harness/suite.h"
+
+namespace handover {
+namespace {
+
+const std::string kScenes = HANDOVER_TEST_SCENES_DIR;
+
+EpisodeConfig oracle() {
+  EpisodeConfig c;
+  c.perception = "oracle";
+  return c;
+}
+
+struct Case {
+  const char* name;
+  const char* yaml;       // a scenario file's text, or empty for the shipped one of that name
+  const char* method;
+  double approach_s;      // measured on an AMD Zen 5 (another CPU's SIMD width may change the sampling)
+};
+
+// Each converges within this of the hand's arrival (the stalls ran into the 25 s timeout).
+constexpr double kApproachLimit = 10.0;
+
+class Converges : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Converges, WithinTheStatedApproachTime) {
+  const Case& c = GetParam();
+  const Scenario s = *c.yaml ? loadScenarioText(c.yaml, c.name, kScenes)
+                             : loadScenario(kScenes + "/scenarios/" + c.name + ".yaml", kScenes);
+  const EpisodeResult r = runEpisode(s, c.method, 1, oracle());
+  EXPECT_TRUE(r.success) << summaryLine(r) << "\n" << r.task_log;
+  EXPECT_EQ(r.grasp_attempts, 1) << r.task_log;
+  EXPECT_LE(r.approach_time_s, kApproachLimit) << summaryLine(r) << " (measured: " << c.approach_s << " s)";
+  std::printf("%s\n", summaryLine(r).c_str());
+}
+
+constexpr const char* kTopCentre45 = "object: cracker_box\nholding: top\nlocation: center\nrotate_deg: 45\nseed: 11\n";
+constexpr const char* kTopLeft45 = "object: cracker_box\nholding: top\nlocation: left\nrotate_deg: 45\nseed: 15\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    StallCases, Converges,
+    ::testing::Values(Case{"location_pepper_bottle_center_cap", "", "mpc", 7.46},
+                      Case{"location_cracker_box_center_top", "", "mpc", 6.39},
+                      Case{"location_pepper_bottle_center_cap", "", "mpc-goalset", 5.40},
+                      Case{"top_centre_turned_45", kTopCentre45, "mpc", 6.87},  // 14.11 s without the guide
+                      Case{"top_left_turned_45", kTopLeft45, "mpc", 7.57}),
+    [](const ::testing::TestParamInfo<Case>& i) {
+      std::string n = std::string(i.param.name) + "_" + i.param.method;
+      for (char& ch : n)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return n;
+    });
+
+TEST(Converges, WithoutTheBranchGuideTheTurnedTopGraspStalls) {
+  EpisodeConfig c = oracle();
+  c.pipeline.branch_guide.enabled = false;
+  const EpisodeResult r = runEpisode(loadScenarioText(kTopLeft45, "top_left_turned_45", kScenes), "mpc", 1, c);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.failure, "timeout");
+  EXPECT_EQ(r.grasp_attempts, 0);
+}
+
+}  // namespace
+}  // namespace handover
