@@ -279,7 +279,8 @@ TEST(Cli, BenchResumesWithoutRedoingFinishedEpisodes) {
   EXPECT_EQ(header.rfind("method,configurations,episodes,successes,success_rate", 0), 0u) << header;
   EXPECT_EQ(row.rfind("yang2021,2,2,", 0), 0u) << row;
   // Both smoke configurations are feasible: every episode counts toward the rate over feasible ones.
-  EXPECT_NE(header.find(",feasible_configurations,feasible_episodes,feasible_successes,success_rate_feasible"), std::string::npos) << header;
+  EXPECT_NE(header.find(",feasible_configurations,feasible_episodes,feasible_successes,success_rate_feasible,"
+                        "human_contact_episodes,peak_contact_force_n"), std::string::npos) << header;
   EXPECT_NE(row.find(",2,2,"), row.rfind(",2,2,")) << row;
   EXPECT_TRUE(std::filesystem::exists(dir / "summary.md"));
   std::ifstream per((dir / "configurations.csv").string());

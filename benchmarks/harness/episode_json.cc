@@ -71,7 +71,7 @@ const std::vector<RequiredKey>& episodeRequiredKeys() {
       {"/total_time_s", JsonType::number_or_null}, {"/tcp_speed/median", JsonType::number_or_null},
       {"/tcp_jerk/median", JsonType::number_or_null}, {"/min_hand_distance_m", JsonType::number_or_null},
       {"/occluded_fraction", JsonType::number_or_null}, {"/sim_time_s", JsonType::number},
-      {"/version", JsonType::string}};
+      {"/version", JsonType::string},           {"/robot_human_contacts", JsonType::array}};
   return keys;
 }
 

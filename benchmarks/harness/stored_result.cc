@@ -18,6 +18,7 @@ bool hasType(const nlohmann::json& v, JsonType t) {
     case JsonType::boolean_or_null: return v.is_boolean() || v.is_null();
     case JsonType::string: return v.is_string();
     case JsonType::string_or_null: return v.is_string() || v.is_null();
+    case JsonType::array: return v.is_array();
   }
   return false;
 }
@@ -31,6 +32,7 @@ const char* typeName(JsonType t) {
     case JsonType::boolean_or_null: return "true, false or null";
     case JsonType::string: return "a string";
     case JsonType::string_or_null: return "a string or null";
+    case JsonType::array: return "a list";
   }
   return "";
 }

@@ -11,7 +11,7 @@
 
 namespace handover {
 
-enum class JsonType { number, number_or_null, integer, boolean, boolean_or_null, string, string_or_null };
+enum class JsonType { number, number_or_null, integer, boolean, boolean_or_null, string, string_or_null, array };
 
 struct RequiredKey {
   std::string pointer;  // JSON pointer, e.g. "/tcp_jerk/median"

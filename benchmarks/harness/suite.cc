@@ -67,6 +67,8 @@ double stddev(const std::vector<double>& v) {
 struct Aggregate {
   int configs = 0, episodes = 0, successes = 0;
   int feasible_configs = 0, feasible_episodes = 0, feasible_successes = 0;
+  int contact_episodes = 0;   // with any robot-human contact
+  double peak_force_n = 0;    // the largest robot-human contact force of any episode
   std::vector<double> approach, total, jerk_median, speed_median, min_distance, occluded;
   std::map<std::string, int> failures;
   void add(const nlohmann::json& r, bool feasible) {
@@ -78,6 +80,11 @@ struct Aggregate {
     speed_median.push_back(numberOrNan(r["tcp_speed"]["median"]));
     min_distance.push_back(numberOrNan(r["min_hand_distance_m"]));
     occluded.push_back(numberOrNan(r["occluded_fraction"]));
+    const nlohmann::json& contacts = r["robot_human_contacts"];  // a list (checked on reading)
+    contact_episodes += !contacts.empty();
+    for (const nlohmann::json& c : contacts)
+      if (c.is_object() && c.contains("peak_force_n") && c["peak_force_n"].is_number())
+        peak_force_n = std::max(peak_force_n, c["peak_force_n"].get<double>());
     if (r["success"].get<bool>()) {
       ++successes;
       approach.push_back(numberOrNan(r["approach_time_s"]));
@@ -114,14 +121,14 @@ void writeSummaries(const SuiteOptions& o, const std::vector<Config>& configs) {
   std::string csv = "method,configurations,episodes,successes,success_rate,approach_time_mean_s,approach_time_std_s,"
                     "total_time_mean_s,total_time_std_s,tcp_speed_median_mean,tcp_jerk_median_mean,min_hand_distance_mean_m,"
                     "occluded_fraction_mean,failures,feasible_configurations,feasible_episodes,feasible_successes,"
-                    "success_rate_feasible\n";
+                    "success_rate_feasible,human_contact_episodes,peak_contact_force_n\n";
   std::string md = "# " + o.suite + " suite\n\nUp to " + std::to_string(o.max_trials) + " trials per configuration, until " +
                    std::to_string(o.successes) + " successes. Times over successful episodes (mean +- std), from the "
                    "moment the human's hand reaches the handover pose. Feasible: the configurations where some grasp "
                    "has a clear IK solution at its standoff and on the line in (`handover feasibility`); failures on "
                    "the others count as infeasible.\n\n"
                    "| method | success | feasible: success | approach time (s) | total time (s) | TCP speed median (m/s) | jerk median (m/s^3) | "
-                   "min hand distance (m) | occluded | failures |\n|---|---|---|---|---|---|---|---|---|---|\n";
+                   "min hand distance (m) | occluded | human contacts (peak N) | failures |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& name : o.methods) {
     const auto it = by_method.find(name);
     if (it == by_method.end()) continue;
@@ -135,13 +142,15 @@ void writeSummaries(const SuiteOptions& o, const std::vector<Config>& configs) {
            fmt(stddev(a.total)) + "," + fmt(mean(a.speed_median), 3) + "," + fmt(mean(a.jerk_median), 3) + "," +
            fmt(mean(a.min_distance), 3) + "," + fmt(mean(a.occluded), 3) + "," + failures + "," +
            std::to_string(a.feasible_configs) + "," + std::to_string(a.feasible_episodes) + "," +
-           std::to_string(a.feasible_successes) + "," + fmt(feasible_rate, 3) + "\n";
+           std::to_string(a.feasible_successes) + "," + fmt(feasible_rate, 3) + "," + std::to_string(a.contact_episodes) +
+           "," + fmt(a.peak_force_n, 1) + "\n";
     md += "| " + name + " | " + fmt(100 * rate, 1) + "% (" + std::to_string(a.successes) + "/" + std::to_string(a.episodes) +
           ") | " + fmt(100 * feasible_rate, 1) + "% (" + std::to_string(a.feasible_successes) + "/" +
           std::to_string(a.feasible_episodes) + " in " + std::to_string(a.feasible_configs) + "/" + std::to_string(a.configs) +
           " configurations) | " + fmt(mean(a.approach)) + " +- " + fmt(stddev(a.approach)) + " | " + fmt(mean(a.total)) + " +- " +
           fmt(stddev(a.total)) + " | " + fmt(mean(a.speed_median), 3) + " | " + fmt(mean(a.jerk_median), 3) + " | " +
-          fmt(mean(a.min_distance), 3) + " | " + fmt(mean(a.occluded), 3) + " | " + failures + " |\n";
+          fmt(mean(a.min_distance), 3) + " | " + fmt(mean(a.occluded), 3) + " | " + std::to_string(a.contact_episodes) +
+          (a.contact_episodes ? " (" + fmt(a.peak_force_n, 1) + ")" : "") + " | " + failures + " |\n";
   }
   writeWhole(fs::path(o.out) / "summary.csv", csv);
   writeWhole(fs::path(o.out) / "summary.md", md);
