@@ -32,7 +32,7 @@ add_library(handover_task task/grasp_feasibility.cc task/grasp_selector.cc task/
 target_link_libraries(handover_task PUBLIC handover_collision handover_robot handover_perception)
 
 # Motion policies: the MPC's, the reactive baseline, the line proposal.
-add_library(handover_motion motion/branch_guide.cc motion/line_proposal.cc motion/mpc_policy.cc motion/reactive_policy.cc)
+add_library(handover_motion motion/branch_guide.cc motion/line_proposal.cc motion/rmpflow_policy.cc motion/mpc_policy.cc motion/reactive_policy.cc)
 target_link_libraries(handover_motion PUBLIC handover_mpc handover_task)
 
 # The handover pipeline: methods and the wiring of task, selection and motion.

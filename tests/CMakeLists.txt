@@ -57,6 +57,7 @@ handover_test(test_task_state_machine handover_motion)
 handover_test(test_line_proposal handover_motion)
 handover_test(test_mpc_proposal handover_motion)
 handover_test(test_branch_guide handover_motion)
+handover_test(test_rmpflow_policy handover_motion)
 
 # The smoke suite end to end, as CI runs it: every method on the smoke scenarios, summaries written.
 add_test(NAME bench_smoke_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/smoke_suite)

@@ -40,13 +40,14 @@ class Feasibility : public ::testing::Test {
 };
 
 TEST_F(Feasibility, AReachableGraspGivesClearConfigurationsAtItsStandoffAndAtTheGrasp) {
-  const GraspFeasibility f(chain_, collision_);
+  const FeasibilityConfig config;
+  const GraspFeasibility f(chain_, collision_, config);
   const Pose G = graspFromAbove();
   const auto env = [&](const Eigen::Vector3d& p) { return tableDistance(p); };
   const GraspReach r = f.check(G, 0.15, env, pandaHome());
   ASSERT_TRUE(r.feasible) << r.blocked;
-  EXPECT_LT((chain_.tipPose(r.q_grasp).translation() - G.translation()).norm(), 1e-3);
-  EXPECT_LT((chain_.tipPose(r.q_standoff).translation() - standoffPose(G, 0.15).translation()).norm(), 1e-3);
+  EXPECT_LT((chain_.tipPose(r.q_grasp).translation() - G.translation()).norm(), config.position_tolerance);
+  EXPECT_LT((chain_.tipPose(r.q_standoff).translation() - standoffPose(G, 0.15).translation()).norm(), config.position_tolerance);
   const JointLimits& L = chain_.limits();
   for (const Vec7& q : {r.q_grasp, r.q_standoff}) {
     EXPECT_TRUE((q.array() >= L.q_min.array() + 0.009).all() && (q.array() <= L.q_max.array() - 0.009).all());
@@ -82,7 +83,8 @@ TEST_F(Feasibility, AShippedScenarioIsFeasibleAndOutOfReachItIsNot) {
   const ScenarioFeasibility ok = checkScenarioFeasibility(s, OracleGraspConfig{}, f, 0.15, table_);
   ASSERT_TRUE(ok.feasible) << ok.reason;
   EXPECT_GT(ok.grasps, 10);
-  EXPECT_LT((chain_.tipPose(ok.reach.q_grasp).translation() - ok.T_base_grasp.translation()).norm(), 1e-3);
+  EXPECT_LT((chain_.tipPose(ok.reach.q_grasp).translation() - ok.T_base_grasp.translation()).norm(),
+            FeasibilityConfig{}.position_tolerance);
   s.hand_position.x() = 1.45;  // the palm 1.45 m out: no grasp on the object is in the arm's reach
   const ScenarioFeasibility far = checkScenarioFeasibility(s, OracleGraspConfig{}, f, 0.15, table_);
   EXPECT_FALSE(far.feasible);

@@ -72,8 +72,9 @@ TEST_P(EveryMethod, ApproachesThePresentedGraspsStandoffThroughTheRobotInterface
   // The method's own motion did it.
   const auto& compute = rig.pipeline->computeTimes();
   const Method& m = methodByName(GetParam());
-  EXPECT_EQ(compute.count(m.mpc ? "motion_mpc" : "motion_reactive"), 1u);
-  EXPECT_EQ(compute.count(m.mpc ? "motion_reactive" : "motion_mpc"), 0u);
+  const std::string own = m.mpc ? "motion_mpc" : m.rmpflow ? "motion_rmpflow" : "motion_reactive";
+  for (const std::string key : {"motion_mpc", "motion_rmpflow", "motion_reactive"})
+    EXPECT_EQ(compute.count(key), key == own ? 1u : 0u) << key;
   EXPECT_GT(compute.at("task").size(), 100u);
   EXPECT_GT(compute.at("grasp_selection").size(), 1u);
 }
@@ -109,7 +110,8 @@ TEST_P(EveryMethod, ReachabilityFiltersGraspsOnlyForTheRMethods) {
   EXPECT_EQ(task.presentedWithoutGrasp(rig.tick * 0.001) > 0, m.reachability || m.mpc) << GetParam();
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod, ::testing::Values("mpc", "mpc-r", "mpc-goalset", "yang2021", "yang2021-r"),
+INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,
+                         ::testing::Values("mpc", "mpc-r", "mpc-goalset", "yang2021", "yang2021-r", "rmpflow", "rmpflow-r"),
                          [](const auto& info) {
                            std::string name = info.param;
                            for (char& c : name) c = c == '-' ? '_' : c;

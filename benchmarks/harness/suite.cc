@@ -182,7 +182,8 @@ std::vector<std::string> suiteScenarios(const std::string& suite, const std::str
 SuiteReport runSuite(const SuiteOptions& options, const EpisodeConfig& config) {
   SuiteOptions o = options;
   if (o.methods.empty())
-    for (const Method& m : allMethods()) o.methods.push_back(m.name);
+    for (const Method& m : allMethods())
+      if (m.in_suites) o.methods.push_back(m.name);
   for (const std::string& m : o.methods) methodByName(m, "--methods");
   const std::string scenes = scenesDir();
   std::vector<Scenario> scenarios;

@@ -67,20 +67,22 @@ std::optional<Vec7> BranchGuide::update(double t, const Vec7& q, const std::vect
     T.translation() = obstacles.table->centre;
     return geometry::boxDistance(T, obstacles.table->half_extents, p);
   };
-  // The standoff clear of the hand; the line in goes to the object in the hand (as Grasp does, it keeps
-  // clear of the table only).
-  const EnvironmentDistance environment = [&](const Eigen::Vector3d& p) {
-    double d = table(p);
-    if (obstacles.hand) d = std::min(d, (p - obstacles.hand->centre).norm() - obstacles.hand->radius);
-    return d;
-  };
-  // The camera's view of the hand (the MPC's occlusion capsule) is a cost, not a wall: it only ranks
-  // the configurations a detour may head for.
-  const bool view = obstacles.hand && obstacles.camera && occlusion_radius_ > 0;
-  auto inView = [&](const Vec7& qq) {
-    return view && !feasibility_.collision(qq, [&](const Eigen::Vector3d& p) {
-                                  return geometry::capsuleDistance(*obstacles.camera, obstacles.hand->centre, occlusion_radius_, p);
-                                }).empty();
+  // The table and the joint limits are walls. The hand sphere (a coarse model of the hand) and the
+  // camera's view of it (the MPC's occlusion capsule) are costs the MPC weighs: they only rank the
+  // configurations a detour may head for. (Measured: with the hand sphere as a wall, the guide gave up
+  // on a cracker box held by its bottom that the MPC without it grasped.)
+  const EnvironmentDistance& environment = table;
+  auto penalty = [&](const Vec7& qq) {
+    int n = 0;
+    if (obstacles.hand)
+      n += !feasibility_.collision(qq, [&](const Eigen::Vector3d& p) {
+                              return (p - obstacles.hand->centre).norm() - obstacles.hand->radius;
+                            }).empty();
+    if (obstacles.hand && obstacles.camera && occlusion_radius_ > 0)
+      n += !feasibility_.collision(qq, [&](const Eigen::Vector3d& p) {
+                              return geometry::capsuleDistance(*obstacles.camera, obstacles.hand->centre, occlusion_radius_, p);
+                            }).empty();
+    return n;
   };
   auto grasp = [&](const Pose& standoff) {  // the goals are standoffs: the grasp is line_in_m ahead
     Pose G = standoff;
@@ -97,15 +99,16 @@ std::optional<Vec7> BranchGuide::update(double t, const Vec7& q, const std::vect
       return target_;
     }
   }
-  // No goal from here: the nearest clear configuration at any goal, one out of the camera's view first.
+  // No goal from here: the nearest clear configuration at any goal, those clear of the hand sphere and
+  // out of the camera's view first.
   std::optional<Vec7> best;
-  bool best_in_view = true;
+  int best_penalty = 3;
   for (const Pose& goal : goals)
     for (const Vec7& s : feasibility_.clearStandoffs(grasp(goal), line_in_m_, environment, table, q)) {
-      const bool in_view = inView(s);
-      if (!best || (best_in_view && !in_view) || (in_view == best_in_view && (s - q).norm() < (*best - q).norm())) {
+      const int p = penalty(s);
+      if (!best || p < best_penalty || (p == best_penalty && (s - q).norm() < (*best - q).norm())) {
         best = s;
-        best_in_view = in_view;
+        best_penalty = p;
       }
     }
   if (best) {

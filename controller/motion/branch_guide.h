@@ -4,11 +4,11 @@
 // minimum it cannot leave (measured, location_pepper_bottle_center_cap: 2 cm from the standoff and 57
 // degrees off it with joints 4 and 6 at their limits; the nearest clear IK solution is 4.7 rad away and the
 // pose cost rises from 99 to 176 on the straight joint line there). Every `check_period_s` the guide
-// asks whether IK from the arm's configuration reaches some goal inside the limits clear of the hand and the
-// table, and from there the grasp along the straight line in clear of the table; when none does, it finds the nearest clear solution from seeded starts (GraspFeasibility) and
+// asks whether IK from the arm's configuration reaches some goal inside the limits clear of the table, and
+// from there the grasp along the straight line in; when none does, it finds the nearest clear solution from seeded starts (GraspFeasibility) and
 // the MPC heads there as a joint goal (its joint-goal cost, as for going home, with every collision cost)
-// until within `arrive_rad` of it on every joint; then the pose goals again. Configurations out of the
-// camera's view of the hand (the occlusion capsule) are preferred. No configuration, or a detour that
+// until within `arrive_rad` of it on every joint; then the pose goals again. Configurations clear of the
+// hand sphere and out of the camera's view of the hand (the occlusion capsule) are preferred. No configuration, or a detour that
 // stops getting closer, makes the goals unreachable: the task gives them up.
 #include <optional>
 #include <vector>

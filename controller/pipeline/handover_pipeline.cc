@@ -1,5 +1,7 @@
 #include "controller/pipeline/handover_pipeline.h"
 
+#include "controller/motion/rmpflow_policy.h"
+
 #include "controller/common/input_error.h"
 #include "controller/common/scoped_timer.h"
 #include "controller/kinematics/inverse_kinematics.h"
@@ -36,7 +38,7 @@ HandoverPipeline::HandoverPipeline(const PipelineConfig& config, const Method& m
   task_config.goal_set = method.goal_set;
   task_ = std::make_unique<TaskStateMachine>(task_config, selector_, contact_, gripper, q_home, place.q);
 
-  // The methods differ in their motion: the MPC, or the reactive baseline of Yang et al. 2021.
+  // The methods differ in their motion: the MPC, RMPflow, or the reactive attractor.
   const double dt = robot.period();
   if (method.mpc) {
     MppiConfig mppi_config = config.mppi;
@@ -46,6 +48,8 @@ HandoverPipeline::HandoverPipeline(const PipelineConfig& config, const Method& m
                                           config.task.standoff_m,
                                           config.costs.occlusion.enabled ? config.costs.occlusion.params.radius : -1.0,
                                           q_home, dt);
+  } else if (method.rmpflow) {
+    policy_ = std::make_unique<RmpflowPolicy>(chain, collision, config.rmpflow, config.reactive, q_home, dt);
   } else {
     policy_ = std::make_unique<ReactivePolicy>(chain, config.reactive, q_home, dt, &collision);
   }
@@ -54,7 +58,7 @@ HandoverPipeline::HandoverPipeline(const PipelineConfig& config, const Method& m
 
   ms_selection_ = &compute_ms_["grasp_selection"];
   ms_task_ = &compute_ms_["task"];
-  ms_motion_ = &compute_ms_[method.mpc ? "motion_mpc" : "motion_reactive"];
+  ms_motion_ = &compute_ms_[method.mpc ? "motion_mpc" : method.rmpflow ? "motion_rmpflow" : "motion_reactive"];
 }
 
 HandoverPipeline::~HandoverPipeline() = default;

@@ -11,6 +11,9 @@ const std::vector<Method>& allMethods() {
       {"mpc-goalset", true, false, true},
       {"yang2021", false, false, false},
       {"yang2021-r", false, true, false},
+      // RMPflow, not yet measured on every suite: only with --methods.
+      {"rmpflow", false, false, false, true, false},
+      {"rmpflow-r", false, true, false, true, false},
   };
   return methods;
 }

@@ -10,6 +10,7 @@ void fields(ConfigFields& f, PipelineConfig& c) {
   section(f, "task", c.task);
   section(f, "selection", c.selection);
   section(f, "reactive", c.reactive);
+  section(f, "rmpflow", c.rmpflow);
   section(f, "contact", c.contact);
   f.section("obstacles", [&c](ConfigFields& o) { o.field("hand_sphere_radius", c.hand_sphere_radius, 0, 0.3); });
 }

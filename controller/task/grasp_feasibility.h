@@ -22,8 +22,11 @@ struct FeasibilityConfig {
   double line_step = 0.01;      // m between checked configurations on the line in
   double clearance = 0.0;       // m between the robot's spheres and the environment
   double limit_margin = 0.01;   // rad kept from each joint limit
-  double position_tolerance = 1e-4;  // m and degrees from each pose that count as at it
-  double angle_tolerance_deg = 0.06;
+  // A configuration this close to each pose on the way counts as at it: the task takes the standoff within
+  // 3 cm and 20 degrees and closes on contact (measured: a cracker box held by its bottom whose exact
+  // standoff no IK start reaches was grasped by the MPC, once in two seeds).
+  double position_tolerance = 0.02;  // m
+  double angle_tolerance_deg = 10;
 };
 void fields(ConfigFields& f, FeasibilityConfig& c);
 

@@ -39,8 +39,8 @@ feasibility:
   line_step: 0.01                  # m between checked configurations on the line in
   clearance: 0                     # m between the robot's spheres and the table or the hand
   limit_margin: 0.01               # rad kept from each joint limit
-  position_tolerance: 0.0001       # m and degrees from each pose that count as at it
-  angle_tolerance_deg: 0.06
+  position_tolerance: 0.02         # m and degrees from each pose on the way that count as at it (the task
+  angle_tolerance_deg: 10          # takes the standoff within 3 cm and 20 degrees and closes on contact)
 
 # Vision: the simulated body tracker (Azure Kinect body tracking as a sensor model).
 skeleton:
@@ -209,6 +209,29 @@ reactive:
   k_joint: 1.5                     # 1/s, joint goals
   joint_speed_fraction: 0.5        # of the joints' speed limits
   k_velocity: 12                   # 1/s
+  acceleration_fraction: 0.5       # of the joints' acceleration limits
+
+# RMPflow, the baseline as Yang et al. 2021 built it (methods rmpflow, rmpflow-r): leaf policies with
+# metrics, combined as qdd = (sum J^T M J)^+ sum J^T M f.
+rmpflow:
+  max_speed: 0.29                  # m/s, TCP: the same cap as the reactive baseline's (speeds matched)
+  max_angular_speed: 1             # rad/s
+  k_position: 2                    # 1/s: the attractors' slope near the goal
+  k_damping: 10                    # 1/s toward the attractors' desired velocity
+  goal_metric_far: 1               # the attractors' metric far from the goal ...
+  goal_metric_near: 10             # ... and at it
+  goal_metric_radius: 0.1          # m between them
+  rotation_metric: 0.3             # orientation against position, (m/rad)^2
+  hand_radius: 0.1                 # m beyond the hand sphere where the link spheres' avoidance acts
+  table_radius: 0.05               # m above the table top, the same for the table
+  repulsion: 4                     # m/s^2 at half the radius
+  repulsion_damping: 20            # 1/s on approach
+  limit_fraction: 0.1              # of each joint's range: joint-limit avoidance
+  k_home: 0.5                      # 1/s^2, C-space pull to home
+  k_cspace_damping: 2              # 1/s
+  cspace_metric: 0.02
+  k_joint: 4                       # 1/s^2, joint goals
+  joint_speed_fraction: 0.5        # of the joints' speed limits, joint goals
   acceleration_fraction: 0.5       # of the joints' acceleration limits
 
 # Contact detection in Grasp: a change of the wrist force since the forward line started.
