@@ -3,7 +3,7 @@
 // feasible and the same scenario with the hand out of the robot's reach is not.
 #include <gtest/gtest.h>
 
-#include "controller/geometry/primitive_distance.h"
+#include "controller/collision/obstacles.h"
 #include "controller/robot/panda_constants.h"
 #include "controller/task/grasp_feasibility.h"
 #include "perception/grasp.h"
@@ -22,11 +22,7 @@ class Feasibility : public ::testing::Test {
     table_.centre = Eigen::Vector3d(0.35, 0, -0.025);  // scenes/world/world.xml
     table_.half_extents = Eigen::Vector3d(0.5, 0.6, 0.025);
   }
-  double tableDistance(const Eigen::Vector3d& p) const {
-    Pose T = Pose::Identity();
-    T.translation() = table_.centre;
-    return geometry::boxDistance(T, table_.half_extents, p);
-  }
+  double tableDistance(const Eigen::Vector3d& p) const { return signedDistance(table_, p); }
   // A grasp the arm takes from above, its standoff straight over it.
   Pose graspFromAbove() const {
     Pose T = Pose::Identity();

@@ -3,7 +3,7 @@
 // inside the joint limits.
 #include <gtest/gtest.h>
 
-#include "controller/geometry/primitive_distance.h"
+#include "controller/collision/obstacles.h"
 #include "controller/motion/rmpflow_policy.h"
 #include "controller/robot/mock_robot.h"
 #include "controller/robot/panda_constants.h"
@@ -55,11 +55,7 @@ class Rmpflow : public ::testing::Test {
         for (const Eigen::Vector4d& p : spheres) {
           if (m.hand)
             out.min_hand_gap = std::min(out.min_hand_gap, (p.head<3>() - m.hand->centre).norm() - m.hand->radius - p[3]);
-          if (m.table) {
-            Pose Tt = Pose::Identity();
-            Tt.translation() = m.table->centre;
-            out.min_table_gap = std::min(out.min_table_gap, geometry::boxDistance(Tt, m.table->half_extents, p.head<3>()) - p[3]);
-          }
+          if (m.table) out.min_table_gap = std::min(out.min_table_gap, signedDistance(*m.table, p.head<3>()) - p[3]);
         }
         out.min_limit_gap = std::min({out.min_limit_gap, (s.q - L.q_min).minCoeff(), (L.q_max - s.q).minCoeff()});
       }

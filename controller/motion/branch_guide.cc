@@ -62,10 +62,7 @@ std::optional<Vec7> BranchGuide::update(double t, const Vec7& q, const std::vect
   if (t - checked_at_ < config_.check_period_s) return target_;
   checked_at_ = t;
   const EnvironmentDistance table = [&](const Eigen::Vector3d& p) {
-    if (!obstacles.table) return std::numeric_limits<double>::infinity();
-    Pose T = Pose::Identity();
-    T.translation() = obstacles.table->centre;
-    return geometry::boxDistance(T, obstacles.table->half_extents, p);
+    return obstacles.table ? signedDistance(*obstacles.table, p) : std::numeric_limits<double>::infinity();
   };
   // The table and the joint limits are walls. The hand sphere (a coarse model of the hand) and the
   // camera's view of it (the MPC's occlusion capsule) are costs the MPC weighs: they only rank the

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "controller/geometry/pose_distance.h"
-#include "controller/geometry/primitive_distance.h"
+#include "controller/collision/obstacles.h"
 
 namespace handover {
 namespace {
@@ -130,12 +130,8 @@ Vec7 RmpflowPolicy::acceleration(const Vec7& q, const Vec7& dq, const Pose* goal
         const Eigen::Vector3d away = p - obstacles.hand->centre;
         if (away.norm() > 1e-9) leaf(away.norm() - obstacles.hand->radius - radius, away.normalized(), c.hand_radius);
       }
-      if (obstacles.table) {
-        Pose T_table = Pose::Identity();
-        T_table.translation() = obstacles.table->centre;
-        const double d = geometry::boxDistance(T_table, obstacles.table->half_extents, p) - radius;
-        leaf(d, Eigen::Vector3d::UnitZ(), c.table_radius);  // the table's top face: its normal is up
-      }
+      if (obstacles.table)  // the table's top face: its normal is up
+        leaf(signedDistance(*obstacles.table, p) - radius, Eigen::Vector3d::UnitZ(), c.table_radius);
     }
   }
   // Joint limits, each side of each joint.

@@ -55,6 +55,14 @@ std::string GraspFeasibility::collision(const Vec7& q, const EnvironmentDistance
   return {};
 }
 
+std::vector<Vec7> GraspFeasibility::starts(const Vec7& q_start, bool search) const {
+  std::vector<Vec7> out{q_start};
+  if (search)
+    for (const Vec7& s : seeds_)
+      if (s != q_start) out.push_back(s);  // home is a seed, and often the start too
+  return out;
+}
+
 // From one IK start: the standoff, then the line in. True with out.q_standoff and out.q_grasp set when clear;
 // otherwise out.blocked says where.
 bool GraspFeasibility::fromStart(const Vec7& seed, const Pose& T_grasp, double standoff_m,
@@ -95,9 +103,7 @@ GraspReach GraspFeasibility::check(const Pose& T_grasp, double standoff_m, const
                                    const EnvironmentDistance& line_environment, const Vec7& q_start, bool search) const {
   GraspReach out;
   out.blocked = "no IK solution";
-  std::vector<Vec7> starts{q_start};
-  if (search) starts.insert(starts.end(), seeds_.begin(), seeds_.end());
-  for (const Vec7& seed : starts)
+  for (const Vec7& seed : starts(q_start, search))
     if (fromStart(seed, T_grasp, standoff_m, environment, line_environment, out)) {
       out.feasible = true;
       out.blocked.clear();
@@ -111,10 +117,8 @@ std::vector<Vec7> GraspFeasibility::clearStandoffs(const Pose& T_grasp, double s
                                                    const EnvironmentDistance& line_environment,
                                                    const Vec7& q_start) const {
   std::vector<Vec7> out;
-  std::vector<Vec7> starts{q_start};
-  starts.insert(starts.end(), seeds_.begin(), seeds_.end());
   GraspReach scratch;
-  for (const Vec7& seed : starts)
+  for (const Vec7& seed : starts(q_start, true))
     if (fromStart(seed, T_grasp, standoff_m, environment, line_environment, scratch)) out.push_back(scratch.q_standoff);
   return out;
 }

@@ -61,6 +61,7 @@ class GraspFeasibility {
   std::string collision(const Vec7& q, const EnvironmentDistance& environment) const;
 
  private:
+  std::vector<Vec7> starts(const Vec7& q_start, bool search) const;
   bool fromStart(const Vec7& seed, const Pose& T_grasp, double standoff_m, const EnvironmentDistance& environment,
                  const EnvironmentDistance& line_environment, GraspReach& out) const;
 

@@ -1,9 +1,7 @@
 #include "sim/oracle/scenario_feasibility.h"
 
 #include <algorithm>
-#include <numeric>
 
-#include "controller/geometry/primitive_distance.h"
 #include "controller/robot/panda_constants.h"
 #include "perception/grasp.h"
 #include "sim/oracle/antipodal_grasps.h"
@@ -22,24 +20,18 @@ ScenarioFeasibility checkScenarioFeasibility(const Scenario& s, const OracleGras
   const OpenGripperClearance clearance(oracle.limits(), gripper);
   const Pose T_palm = s.T_world_palm(), T_object = s.T_world_object();
   const Pose T_palm_base = T_palm.inverse();
-  Pose T_table = Pose::Identity();
-  T_table.translation() = table.centre;
   const EnvironmentDistance environment = [&](const Eigen::Vector3d& p) {
-    return std::min(geometry::boxDistance(T_table, table.half_extents, p), handDistance(primitives, T_palm, p));
+    return std::min(signedDistance(table, p), handDistance(primitives, T_palm, p));
   };
-  // Best scored first, as a selector would try them.
-  std::vector<int> order(grasps.size());
-  std::iota(order.begin(), order.end(), 0);
+  // The grasps the oracle would offer here, best scored first, as a selector would try them.
+  std::vector<int> order;
+  for (int i = 0; i < static_cast<int>(grasps.size()); ++i)
+    if (clearance.accepts(T_object * grasps[i].T_object_tcp, T_palm_base, hand)) order.push_back(i);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return grasps[a].score > grasps[b].score; });
+  out.grasps = static_cast<int>(order.size());
+  out.reason = order.empty() ? "no grasp clear of the hand and the table" : "";
   for (int i : order) {
     const Pose T = T_object * grasps[i].T_object_tcp;
-    if (!clearance.accepts(T, T_palm_base, hand)) continue;
-    ++out.grasps;
-  }
-  out.reason = out.grasps == 0 ? "no grasp clear of the hand and the table" : "";
-  for (int i : order) {
-    const Pose T = T_object * grasps[i].T_object_tcp;
-    if (!clearance.accepts(T, T_palm_base, hand)) continue;
     for (bool flip : {false, true}) {
       const Pose G = flip ? flippedGrasp(T) : T;
       ++out.checked;
