@@ -32,7 +32,7 @@ Command addBench(CLI::App& app) {
                                             "configurations.csv and one JSON per episode.");
   c->add_option("--suite", o->suite, "location, rotation, household, smoke or perception")->required();
   c->add_option("--out", o->out, "results folder")->required();
-  CLI::Option* methods = c->add_option("--methods", o->methods, "comma-separated methods (default: mpc, mpc-r, mpc-goalset, yang2021, yang2021-r; also rmpflow, rmpflow-r)");
+  CLI::Option* methods = c->add_option("--methods", o->methods, "comma-separated methods (default: mpc, mpc-r, mpc-goalset, yang2021, yang2021-r; also attractor, attractor-r)");
   c->add_option("--trials", o->trials, "at most this many trials per configuration (default 5; smoke: 1)")
       ->check(CLI::Range(1, 1000));
   c->add_option("--successes", o->successes, "stop a configuration at this many successes (default min(3, trials))")

@@ -23,7 +23,7 @@ Command addRun(CLI::App& app) {
   CLI::App* c = app.add_subcommand("run", "One handover episode; prints a summary line, writes OUT/episode.json with "
                                           "--out. Exit 1 if the handover failed.");
   c->add_option("--scenario", o->scenario, "scenario file (scenes/scenarios/*.yaml)")->required();
-  c->add_option("--method", o->method, "mpc, mpc-r, mpc-goalset, yang2021, yang2021-r, rmpflow or rmpflow-r")->required();
+  c->add_option("--method", o->method, "mpc, mpc-r, mpc-goalset, yang2021, yang2021-r, attractor or attractor-r")->required();
   c->add_option("--seed", o->seed, "episode seed")->capture_default_str()->check(CLI::Range(0, 1 << 30));
   c->add_option("--out", o->out, "folder for episode.json");
   c->add_option("--record", o->record, "MP4 video of the episode from the viewer camera");

@@ -162,7 +162,7 @@ TEST(Cli, RunAndBenchRejectUnknownNamesWithCode2) {
   struct Case {
     std::string args, says;
   };
-  for (const Case& c : {Case{"run --scenario " + scenario + " --method rrt", "unknown method (known: mpc, mpc-r, mpc-goalset, yang2021, yang2021-r, rmpflow, rmpflow-r)"},
+  for (const Case& c : {Case{"run --scenario " + scenario + " --method rrt", "unknown method (known: mpc, mpc-r, mpc-goalset, yang2021, yang2021-r, attractor, attractor-r)"},
                         Case{"run --method mpc", "--scenario is required"},
                         Case{"run --scenario " + scenario + " --method mpc --seed -4", "--seed: Value -4 not in range"},
                         Case{"run --scenario " + scenario + " --method mpc --perception camera", "--perception: camera not in {vision,oracle}"},

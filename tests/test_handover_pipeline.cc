@@ -72,8 +72,8 @@ TEST_P(EveryMethod, ApproachesThePresentedGraspsStandoffThroughTheRobotInterface
   // The method's own motion did it.
   const auto& compute = rig.pipeline->computeTimes();
   const Method& m = methodByName(GetParam());
-  const std::string own = m.mpc ? "motion_mpc" : m.rmpflow ? "motion_rmpflow" : "motion_reactive";
-  for (const std::string key : {"motion_mpc", "motion_rmpflow", "motion_reactive"})
+  const std::string own = std::string("motion_") + motionName(m.motion);
+  for (const std::string key : {"motion_mpc", "motion_rmpflow", "motion_attractor"})
     EXPECT_EQ(compute.count(key), key == own ? 1u : 0u) << key;
   EXPECT_GT(compute.at("task").size(), 100u);
   EXPECT_GT(compute.at("grasp_selection").size(), 1u);
@@ -106,12 +106,12 @@ TEST_P(EveryMethod, ReachabilityFiltersGraspsOnlyForTheRMethods) {
   const TaskStateMachine& task = rig.pipeline->task();
   EXPECT_EQ(task.state(), m.reachability ? TaskState::kWait : TaskState::kApproach) << GetParam();
   const bool given_up = task.log().find("gives up on grasp 3: no configuration reaches it") != std::string::npos;
-  EXPECT_EQ(given_up, m.mpc && !m.reachability) << task.log();
-  EXPECT_EQ(task.presentedWithoutGrasp(rig.tick * 0.001) > 0, m.reachability || m.mpc) << GetParam();
+  EXPECT_EQ(given_up, m.motion == Motion::mpc && !m.reachability) << task.log();
+  EXPECT_EQ(task.presentedWithoutGrasp(rig.tick * 0.001) > 0, m.reachability || m.motion == Motion::mpc) << GetParam();
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,
-                         ::testing::Values("mpc", "mpc-r", "mpc-goalset", "yang2021", "yang2021-r", "rmpflow", "rmpflow-r"),
+                         ::testing::Values("mpc", "mpc-r", "mpc-goalset", "yang2021", "yang2021-r", "attractor", "attractor-r"),
                          [](const auto& info) {
                            std::string name = info.param;
                            for (char& c : name) c = c == '-' ? '_' : c;

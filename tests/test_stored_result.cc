@@ -23,6 +23,7 @@ class StoredEpisode : public ::testing::Test {
     EpisodeResult r;
     r.scenario = "location_banana_center_end";
     r.method = "mpc";
+    r.motion = "mpc";
     r.seed = 2;
     r.success = true;
     r.approach_time_s = 3.1;
@@ -31,7 +32,7 @@ class StoredEpisode : public ::testing::Test {
     r.scenario_fingerprint = "00000000000000aa";
     r.version = "test";
     episode_ = toJson(r);
-    expected_ = {{{"/scenario", "location_banana_center_end"}, {"/method", "mpc"}, {"/seed", 2}},
+    expected_ = {{{"/scenario", "location_banana_center_end"}, {"/method", "mpc"}, {"/motion", "mpc"}, {"/seed", 2}},
                  r.config_fingerprint, r.scenario_fingerprint};
   }
   void TearDown() override { fs::remove(path_); }
@@ -87,6 +88,20 @@ TEST_F(StoredEpisode, AFileAboutAnotherScenarioMethodOrSeedThanItsPathIsRedone) 
     EXPECT_EQ(s.verdict, Verdict::redo) << key;
     EXPECT_NE(s.reason.find("its path says"), std::string::npos) << s.reason;
   }
+}
+
+// yang2021 was once the task-space attractor and is RMPflow now: an episode of the same name but another
+// motion is not this run's, and one written before the motion was recorded cannot tell.
+TEST_F(StoredEpisode, AnEpisodeOfAnotherMotionUnderTheSameMethodNameIsRedone) {
+  nlohmann::json j = episode_;
+  j["motion"] = "attractor";
+  StoredResult s = readBack(j.dump());
+  EXPECT_EQ(s.verdict, Verdict::redo);
+  EXPECT_EQ(s.reason, "/motion is \"attractor\", its path says \"mpc\"");
+  j.erase("motion");
+  s = readBack(j.dump());
+  EXPECT_EQ(s.verdict, Verdict::redo);
+  EXPECT_EQ(s.reason, "incomplete: /motion: missing");
 }
 
 TEST_F(StoredEpisode, AnotherConfigurationIsRefusedAndChangedScenarioFilesRedone) {

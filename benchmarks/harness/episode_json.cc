@@ -23,6 +23,7 @@ nlohmann::json toJson(const EpisodeResult& r, bool timing) {
   nlohmann::json j = {
       {"scenario", r.scenario},
       {"method", r.method},
+      {"motion", r.motion},
       {"perception", r.perception},
       {"seed", r.seed},
       {"config_fingerprint", r.config_fingerprint},

@@ -157,6 +157,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   EpisodeResult result;
   result.scenario = scenario.name;
   result.method = method.name;
+  result.motion = motionName(method.motion);
   result.seed = seed;
   result.config_fingerprint = configFingerprint(config);
   result.scenario_fingerprint = fingerprintHex(scenario.fingerprint);

@@ -43,6 +43,7 @@ struct SegmentationStats {
 
 struct EpisodeResult {
   std::string scenario, method;
+  std::string motion;      // the method's motion (methods.h motionName): a renamed method is not resumed
   std::string perception;  // vision | oracle
   uint64_t seed = 0;
   // What produced it: the effective configuration, the scenario's files (fingerprint.h), the program.

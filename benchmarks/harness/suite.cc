@@ -205,7 +205,8 @@ SuiteReport runSuite(const SuiteOptions& options, const EpisodeConfig& config) {
   std::map<std::string, int> reused_versions;
   for (size_t i = 0; i < configs.size(); ++i) {
     Config& c = configs[i];
-    const ResultIdentity identity{{{"/scenario", c.scenario}, {"/method", c.method}}, fingerprint,
+    const ResultIdentity identity{{{"/scenario", c.scenario}, {"/method", c.method},
+                                   {"/motion", motionName(methodByName(c.method).motion)}}, fingerprint,
                                   fingerprintHex(scenarios[i / o.methods.size()].fingerprint)};
     for (int seed = 1; seed <= o.max_trials && c.successes() < o.successes; ++seed) {
       const fs::path p = episodePath(o.out, c, seed);

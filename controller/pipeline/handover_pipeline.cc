@@ -38,9 +38,9 @@ HandoverPipeline::HandoverPipeline(const PipelineConfig& config, const Method& m
   task_config.goal_set = method.goal_set;
   task_ = std::make_unique<TaskStateMachine>(task_config, selector_, contact_, gripper, q_home, place.q);
 
-  // The methods differ in their motion: the MPC, RMPflow, or the reactive attractor.
+  // The methods differ in their motion: the MPC, RMPflow, or the task-space attractor.
   const double dt = robot.period();
-  if (method.mpc) {
+  if (method.motion == Motion::mpc) {
     MppiConfig mppi_config = config.mppi;
     mppi_config.seed = seed;
     mppi_ = std::make_unique<Mppi>(chain, collision, mppi_config, config.costs);
@@ -48,7 +48,7 @@ HandoverPipeline::HandoverPipeline(const PipelineConfig& config, const Method& m
                                           config.task.standoff_m,
                                           config.costs.occlusion.enabled ? config.costs.occlusion.params.radius : -1.0,
                                           q_home, dt);
-  } else if (method.rmpflow) {
+  } else if (method.motion == Motion::rmpflow) {
     policy_ = std::make_unique<RmpflowPolicy>(chain, collision, config.rmpflow, config.reactive, q_home, dt);
   } else {
     policy_ = std::make_unique<ReactivePolicy>(chain, config.reactive, q_home, dt, &collision);
@@ -58,7 +58,7 @@ HandoverPipeline::HandoverPipeline(const PipelineConfig& config, const Method& m
 
   ms_selection_ = &compute_ms_["grasp_selection"];
   ms_task_ = &compute_ms_["task"];
-  ms_motion_ = &compute_ms_[method.mpc ? "motion_mpc" : method.rmpflow ? "motion_rmpflow" : "motion_reactive"];
+  ms_motion_ = &compute_ms_[std::string("motion_") + motionName(method.motion)];
 }
 
 HandoverPipeline::~HandoverPipeline() = default;

@@ -57,7 +57,7 @@ class HandoverPipeline {
   const TaskStateMachine& task() const { return *task_; }
   const MotionRequest& lastRequest() const { return request_; }
   const MotionObstacles& obstacles() const { return obstacles_; }
-  // Wall-clock ms of every call, per module: grasp_selection, task, motion_mpc or motion_reactive.
+  // Wall-clock ms of every call, per module: grasp_selection, task, motion_mpc, motion_rmpflow or motion_attractor.
   const std::map<std::string, std::vector<double>>& computeTimes() const { return compute_ms_; }
 
  private:

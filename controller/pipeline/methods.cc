@@ -4,16 +4,25 @@
 
 namespace handover {
 
+const char* motionName(Motion m) {
+  switch (m) {
+    case Motion::mpc: return "mpc";
+    case Motion::rmpflow: return "rmpflow";
+    case Motion::attractor: return "attractor";
+  }
+  return "";
+}
+
 const std::vector<Method>& allMethods() {
   static const std::vector<Method> methods{
-      {"mpc", true, false, false},
-      {"mpc-r", true, true, false},
-      {"mpc-goalset", true, false, true},
-      {"yang2021", false, false, false},
-      {"yang2021-r", false, true, false},
-      // RMPflow, not yet measured on every suite: only with --methods.
-      {"rmpflow", false, false, false, true, false},
-      {"rmpflow-r", false, true, false, true, false},
+      {"mpc", Motion::mpc, false, false},
+      {"mpc-r", Motion::mpc, true, false},
+      {"mpc-goalset", Motion::mpc, false, true},
+      {"yang2021", Motion::rmpflow, false, false},
+      {"yang2021-r", Motion::rmpflow, true, false},
+      // The simpler baseline this project began with, for comparison: only with --methods.
+      {"attractor", Motion::attractor, false, false, false},
+      {"attractor-r", Motion::attractor, true, false, false},
   };
   return methods;
 }

@@ -5,17 +5,21 @@
 
 namespace handover {
 
+// How a method moves the arm: the MPC (mpc_policy.h), RMPflow (rmpflow_policy.h: the baseline as Yang et
+// al. 2021 built it), or a task-space attractor with resolved-rate IK (reactive_policy.h).
+enum class Motion { mpc, rmpflow, attractor };
+const char* motionName(Motion m);  // "mpc", "rmpflow", "attractor"
+
 struct Method {
   std::string name;
-  bool mpc = false;           // MPC motion (else the reactive baseline of Yang et al. 2021)
+  Motion motion = Motion::mpc;
   bool reachability = false;  // the -R variants: grasp selection with the reachability model
   bool goal_set = false;      // MPC toward the set of grasps' standoffs
-  bool rmpflow = false;       // RMPflow motion (rmpflow_policy.h), the baseline as Yang et al. 2021 built it
   bool in_suites = true;      // run by a suite when no --methods are given
 };
 
-// mpc, mpc-r, mpc-goalset, yang2021, yang2021-r (the suites' default), rmpflow, rmpflow-r. Throws InputError
-// naming `source` for an unknown name.
+// mpc, mpc-r, mpc-goalset, yang2021, yang2021-r (the suites' default), attractor, attractor-r. Throws
+// InputError naming `source` for an unknown name.
 const Method& methodByName(const std::string& name, const std::string& source = "--method");
 const std::vector<Method>& allMethods();
 std::string methodNames();  // "a, b, c"

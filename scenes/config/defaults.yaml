@@ -194,7 +194,7 @@ selection:
   min_reachability: 0.02           # -R methods: grasps below are not considered
   rotation_weight: 0.2             # m per rad in d(., .)
 
-# The reactive baseline (and every method's straight lines in Grasp).
+# The task-space attractor (methods attractor, attractor-r) and every method's straight lines in Grasp.
 reactive:
   k_position: 2                    # 1/s
   k_rotation: 2                    # 1/s
@@ -211,10 +211,10 @@ reactive:
   k_velocity: 12                   # 1/s
   acceleration_fraction: 0.5       # of the joints' acceleration limits
 
-# RMPflow, the baseline as Yang et al. 2021 built it (methods rmpflow, rmpflow-r): leaf policies with
+# RMPflow, the baseline as Yang et al. 2021 built it (methods yang2021, yang2021-r): leaf policies with
 # metrics, combined as qdd = (sum J^T M J)^+ sum J^T M f.
 rmpflow:
-  max_speed: 0.29                  # m/s, TCP: the same cap as the reactive baseline's (speeds matched)
+  max_speed: 0.29                  # m/s, TCP: the attractor's cap, the MPC's median p95 TCP speed (speeds matched)
   max_angular_speed: 1             # rad/s
   k_position: 2                    # 1/s: the attractors' slope near the goal
   k_damping: 10                    # 1/s toward the attractors' desired velocity
