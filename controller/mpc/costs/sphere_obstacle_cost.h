@@ -66,7 +66,6 @@ class SphereObstacleCost final : public CostTermT<SphereObstacleCost<Shape>> {
           const int s = kin_.groupSpheres()[i];
           const S reach = kin_.radius<S>(s) + margin;
           const V d2 = Shape::near2(k.sphere[s], P);
-          if (!simd::anyPositive((reach + size) * (reach + size) - d2)) continue;  // most spheres near an obstacle still miss it
           sum = sum + simd::vmax(reach - Shape::distanceFromNear2(k.sphere[s], d2, P), V{});
         }
       }
