@@ -12,6 +12,8 @@ struct HandObservation {
   Eigen::Vector3d p_base_hand = Eigen::Vector3d::Zero();  // palm centre
   std::optional<Eigen::Vector3d> p_base_wrist = std::nullopt;  // where the tracker reports them
   std::optional<Eigen::Vector3d> p_base_elbow = std::nullopt;
+  std::optional<Eigen::Vector3d> p_base_handtip = std::nullopt;  // the middle fingertip (the SDK's HANDTIP)
+  std::optional<Eigen::Vector3d> p_base_thumb = std::nullopt;    // the thumb tip
 };
 
 class HandTracker {

@@ -1,6 +1,6 @@
 # The scenario side without MuJoCo: scenarios, objects, the hand model, human motion, events, distances.
 add_library(handover_scenario scenario/scenario.cc scenario/object_spec.cc scenario/hand_model.cc
-  scenario/human_body.cc scenario/human_motion.cc scenario/approach_clearance.cc scenario/handover_events.cc scenario/holding_contact.cc scenario/shape_distance.cc)
+  scenario/hand_keypoints.cc scenario/human_body.cc scenario/human_motion.cc scenario/approach_clearance.cc scenario/handover_events.cc scenario/holding_contact.cc scenario/shape_distance.cc)
 target_include_directories(handover_scenario PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(handover_scenario PUBLIC handover_common)
 

@@ -25,7 +25,7 @@ class Guide : public ::testing::Test {
       : chain_(KinematicChain::fromUrdfFile(kScenes + "/panda/panda.urdf")),
         collision_(CollisionModel::fromYamlFile(kScenes + "/panda/collision_spheres.yaml", chain_)) {
     obstacles_.table = BoxObstacle{Eigen::Vector3d(0.35, 0, -0.025), Eigen::Vector3d(0.5, 0.6, 0.025)};
-    obstacles_.hand = SphereObstacle{Eigen::Vector3d(0.600, 0.002, 0.299), 0.07};
+    obstacles_.hand = HandObstacle{Eigen::Vector3d(0.600, 0.002, 0.299), 0.07};
   }
   KinematicChain chain_;
   CollisionModel collision_;

@@ -58,10 +58,11 @@ TEST(EpisodeFailures, AWithdrawingHumanGivesTimeout) {
 TEST(EpisodeFailures, TheHumanTouchingTheRobotGivesHandContact) {
   // The human, holding the box from above, turns it half a turn while the robot approaches: the hand
   // swings into the gripper's way (an approach through the robot at home is refused when the scenario is
-  // checked, so the robot has to be on its way). The baseline's reactive motion meets it (the MPC methods'
-  // branch guide finds no configuration reaching these grasps and gives them up).
+  // checked, so the robot has to be on its way). With no hand model (every radius 0: the robot does not
+  // avoid the hand) the baseline meets it.
   EpisodeConfig config;
   config.time_limit_s = 8;
+  config.pipeline.hand = {0.0, 0.0, 0.0, 0.0};
   const EpisodeResult r = runEpisode(
       scenario("object: cracker_box\nholding: top\nlocation: center\nrotate_deg: 180\nrotate_duration_s: 4\nseed: 3\n"),
       "yang2021", 1, config);
@@ -73,6 +74,21 @@ TEST(EpisodeFailures, TheHumanTouchingTheRobotGivesHandContact) {
   ASSERT_EQ(j["robot_human_contacts"].size(), 1u);
   EXPECT_GT(j["robot_human_contacts"][0]["peak_force_n"].get<double>(), 0.0);
   EXPECT_FALSE(j["robot_human_contacts"][0]["robot_links"].empty());
+}
+
+// The same turning hand with the hand model as shipped: the capsules on the tracked fingertip, thumb and
+// forearm keep both baselines off it, where the palm sphere alone (the model before them) does not.
+TEST(HandModel, TheCapsulesKeepTheBaselinesOffATurningHandThePalmSphereAloneDoesNot) {
+  const Scenario turning =
+      scenario("object: cracker_box\nholding: top\nlocation: center\nrotate_deg: 180\nrotate_duration_s: 4\nseed: 3\n");
+  for (const std::string method : {"yang2021", "attractor"}) {
+    EpisodeConfig config;
+    config.time_limit_s = 8;
+    EXPECT_TRUE(runEpisode(turning, method, 1, config).contacts.empty()) << method;
+    config.pipeline.hand = {0.07, 0.0, 0.0, 0.0};
+    const EpisodeResult palm_only = runEpisode(turning, method, 1, config);
+    EXPECT_EQ(palm_only.failure, "hand_contact") << method;
+  }
 }
 
 TEST(EpisodeFailures, LettingGoBeforeTheGripperClosesGivesObjectDrop) {

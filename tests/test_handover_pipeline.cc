@@ -133,7 +133,7 @@ TEST(HandoverPipeline, TheGoalSetMethodAsksForEveryDistinctGraspInBothFlips) {
 
 TEST(HandoverPipeline, TheTrackedHandBecomesTheObstacleSphere) {
   PipelineConfig config;
-  config.hand_sphere_radius = 0.09;
+  config.hand.palm_radius = 0.09;
   Rig rig("yang2021", config);
   EXPECT_FALSE(rig.pipeline->obstacles().hand);
   EXPECT_TRUE(rig.pipeline->obstacles().table);
@@ -147,6 +147,30 @@ TEST(HandoverPipeline, TheTrackedHandBecomesTheObstacleSphere) {
   EXPECT_EQ(rig.pipeline->obstacles().hand->centre, Eigen::Vector3d(0.6, 0.1, 0.3));
   rig.pipeline->onHand({0.2, true, Eigen::Vector3d(0.61, 0.1, 0.3)});
   EXPECT_EQ(rig.pipeline->obstacles().hand->centre, Eigen::Vector3d(0.61, 0.1, 0.3));
+  EXPECT_EQ(rig.pipeline->obstacles().hand->num_capsules, 0);  // no joints reported: the sphere alone
+}
+
+TEST(HandoverPipeline, TheTrackedJointsAddCapsulesOverTheFingersThumbAndForearm) {
+  PipelineConfig config;
+  config.hand.thumb_radius = 0;  // left out
+  Rig rig("mpc", config);
+  HandObservation o{0.0, true, Eigen::Vector3d(0.6, 0.0, 0.3)};
+  o.p_base_handtip = Eigen::Vector3d(0.6, 0.0, 0.45);
+  o.p_base_thumb = Eigen::Vector3d(0.6, -0.06, 0.33);
+  o.p_base_wrist = Eigen::Vector3d(0.6, 0.0, 0.25);
+  o.p_base_elbow = Eigen::Vector3d(0.85, 0.0, 0.2);
+  rig.pipeline->onHand(o);
+  const HandObstacle& h = *rig.pipeline->obstacles().hand;
+  ASSERT_EQ(h.num_capsules, 2);
+  EXPECT_EQ(h.capsules[0].b, *o.p_base_handtip);
+  EXPECT_EQ(h.capsules[0].radius, 0.03);
+  EXPECT_EQ(h.capsules[1].a, *o.p_base_wrist);
+  // A point beside the fingertips, outside the palm sphere: the fingers' capsule is nearest.
+  const HandDistance d = handDistance(h, Eigen::Vector3d(0.65, 0.0, 0.44));
+  EXPECT_NEAR(d.distance, 0.05 - 0.03, 1e-12);
+  EXPECT_NEAR(d.away.x(), 1.0, 1e-12);
+  // Beside the forearm's middle.
+  EXPECT_NEAR(signedDistance(h, Eigen::Vector3d(0.725, 0.1, 0.225)), 0.1 - 0.045, 1e-12);
 }
 
 TEST(HandoverPipeline, AnUnreachablePlacePoseIsRefusedAtConstruction) {

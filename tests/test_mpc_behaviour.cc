@@ -175,7 +175,7 @@ TEST_F(MpcBehaviourTest, TcpStaysOutOfTheCameraViewOfTheHand) {
     return least;
   };
   goals_.camera = camera;
-  goals_.hand = SphereObstacle{hand, 0.05};
+  goals_.hand = HandObstacle{hand, 0.05};
   const Trace with = driveMock(5.0);
   const double clear_with = clearanceOf(with);
   // The same run without the occlusion term: the straight path does go through the capsule.

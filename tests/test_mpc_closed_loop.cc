@@ -92,7 +92,7 @@ TEST_F(MpcClosedLoopTest, AvoidsAHandSphereOnTheStraightPath) {
   robot.activate();
   const Eigen::Vector3d start = chain_.tipPose(pandaHome()).translation();
   const Eigen::Vector3d mid = start + 0.4 * (goal_.translation() - start);  // on the segment, clear of the goal
-  goals_.hand = SphereObstacle{mid, 0.05};
+  goals_.hand = HandObstacle{mid, 0.05};
   Mppi mppi(chain_, collision_, MppiConfig{});
   MpcController controller(mppi, chain_.limits(), robot.period());
   controller.setProposer(lineProposer(chain_, mppi.config().dt));  // as the episodes run it

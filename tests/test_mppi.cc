@@ -30,7 +30,10 @@ class MppiTest : public ::testing::Test {
     MpcGoals g;
     g.tcp_goals = {tcp_goal, tcp_goal * Eigen::Translation3d(0.05, 0, 0), tcp_goal * Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitZ())};
     g.q_goal = pandaHome();
-    g.hand = SphereObstacle{tcp_goal.translation() + Eigen::Vector3d(0.1, 0.0, 0.0), 0.08};
+    g.hand = HandObstacle{tcp_goal.translation() + Eigen::Vector3d(0.1, 0.0, 0.0), 0.08};
+    // Fingers toward the goal and a forearm away from it: the SIMD and the scalar path see the capsules.
+    g.hand->addCapsule({g.hand->centre, g.hand->centre + Eigen::Vector3d(-0.08, 0.0, 0.05), 0.03});
+    g.hand->addCapsule({g.hand->centre + Eigen::Vector3d(0.05, 0, 0), g.hand->centre + Eigen::Vector3d(0.3, 0, -0.05), 0.045});
     g.camera = Eigen::Vector3d(0.1, -1.1, 0.9);
     g.table = BoxObstacle{Eigen::Vector3d(0.35, 0, -0.025), Eigen::Vector3d(0.5, 0.6, 0.025)};
     return g;
@@ -140,11 +143,17 @@ TEST_F(MppiTest, CollisionTermsAreZeroAtHomeAndPositiveInContact) {
   EXPECT_EQ(costOf("table_collision"), 0.0);
   EXPECT_EQ(costOf("self_collision"), 0.0);
   EXPECT_EQ(costOf("joint_limits"), 0.0);
-  goals.hand = SphereObstacle{tcp.translation(), 0.05};
+  goals.hand = HandObstacle{tcp.translation(), 0.05};
   EXPECT_GT(costOf("hand_collision"), 1000.0);
   goals.camera = tcp.translation() + Eigen::Vector3d(0, -1, 0);
-  goals.hand = SphereObstacle{tcp.translation() + Eigen::Vector3d(0, 0.6, 0), 0.05};  // the TCP is between them
+  goals.hand = HandObstacle{tcp.translation() + Eigen::Vector3d(0, 0.6, 0), 0.05};  // the TCP is between them
   EXPECT_GT(costOf("occlusion"), 100.0);
+  // The palm sphere far away, a finger capsule through the gripper: the capsule alone makes the cost.
+  goals.camera.reset();
+  goals.hand = HandObstacle{tcp.translation() + Eigen::Vector3d(0, 0.6, 0), 0.05};
+  EXPECT_EQ(costOf("hand_collision"), 0.0);
+  goals.hand->addCapsule({tcp.translation() + Eigen::Vector3d(0, 0.6, 0), tcp.translation() + Eigen::Vector3d(0, -0.05, 0), 0.02});
+  EXPECT_GT(costOf("hand_collision"), 1000.0);
 }
 
 TEST_F(MppiTest, SameSeedSamePlanOtherSeedOtherPlan) {

@@ -93,7 +93,7 @@ TEST(ReactivePolicy, KeepsClearOfTheHandSphere) {
   req.tcp_goals = {goal};
   MotionObstacles obstacles;
   const Eigen::Vector3d centre = homeTcp().translation() + Eigen::Vector3d(0.12, 0, -0.024);
-  obstacles.hand = SphereObstacle{centre, 0.05};
+  obstacles.hand = HandObstacle{centre, 0.05};
   const Drive with = drive(req, obstacles, 4.0, centre);
   const Drive without = drive(req, {}, 4.0, centre);
   EXPECT_LT(without.min_to_probe, 0.05) << "the straight path goes through the sphere";

@@ -83,7 +83,7 @@ TEST_F(Rmpflow, GoesAroundTheHandSphereInItsWay) {
   const Eigen::Vector3d start = goal.translation();
   goal.translation() += Eigen::Vector3d(0.3, 0.0, -0.1);
   MotionObstacles obstacles;
-  obstacles.hand = SphereObstacle{0.5 * (start + goal.translation()), 0.06};  // on the straight line
+  obstacles.hand = HandObstacle{0.5 * (start + goal.translation()), 0.06};  // on the straight line
   const Drive with = drive(goal, obstacles, 8.0);
   EXPECT_GT(with.min_hand_gap, 0.0);
   EXPECT_GT(with.reached_at, 0.0);

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "benchmarks/harness/bootstrap.h"
 #include "benchmarks/harness/episode_json.h"
 #include "benchmarks/harness/feasibility.h"
 #include "benchmarks/harness/program_version.h"
@@ -102,13 +103,62 @@ std::string fmt(double v, int digits = 2) {
   return buf;
 }
 
+ConfigurationSample sample(const Config& c) {
+  ConfigurationSample s;
+  for (const auto& r : c.results) {
+    ++s.episodes;
+    if (!r["success"].get<bool>()) continue;
+    ++s.successes;
+    s.approach_s.push_back(numberOrNan(r["approach_time_s"]));
+    s.total_s.push_back(numberOrNan(r["total_time_s"]));
+  }
+  return s;
+}
+
+std::string interval(const Interval& i, double scale = 1, int digits = 2) {
+  if (std::isnan(i.low)) return "";
+  return "[" + fmt(scale * i.low, digits) + ", " + fmt(scale * i.high, digits) + "]";
+}
+
+// Every other method against the baseline (yang2021) on the same configurations: the paired bootstrap's
+// intervals of the differences, as summary.md's last table and comparison.csv.
+void writeComparison(const SuiteOptions& o, const std::map<std::string, std::vector<ConfigurationSample>>& samples,
+                     std::string& md) {
+  const std::string reference = "yang2021";
+  const auto ref = samples.find(reference);
+  if (ref == samples.end() || samples.size() < 2) return;
+  std::string csv = "method,reference,success_rate_diff,success_rate_diff_ci95_low,success_rate_diff_ci95_high,"
+                    "approach_time_mean_diff_s,approach_time_mean_diff_ci95_low_s,approach_time_mean_diff_ci95_high_s,"
+                    "total_time_mean_diff_s,total_time_mean_diff_ci95_low_s,total_time_mean_diff_ci95_high_s\n";
+  md += "\n## Against " + reference + "\n\nDifferences (method - " + reference + ") with 95% intervals of a paired "
+        "bootstrap over configurations (2000 resamples, each drawing the same configurations for both). An interval "
+        "that holds 0 does not tell the two apart.\n\n| method | success (points) | approach time (s) | total time (s) |\n"
+        "|---|---|---|---|\n";
+  const SuiteFigures r = pooledFigures(ref->second);
+  for (const std::string& name : o.methods) {
+    const auto it = samples.find(name);
+    if (name == reference || it == samples.end()) continue;
+    const SuiteFigures m = pooledFigures(it->second);
+    const SuiteIntervals d = bootstrapDifference(it->second, ref->second);
+    csv += name + "," + reference + "," + fmt(m.success_rate - r.success_rate, 3) + "," + fmt(d.success_rate.low, 3) + "," +
+           fmt(d.success_rate.high, 3) + "," + fmt(m.approach_mean_s - r.approach_mean_s) + "," + fmt(d.approach_mean_s.low) + "," +
+           fmt(d.approach_mean_s.high) + "," + fmt(m.total_mean_s - r.total_mean_s) + "," + fmt(d.total_mean_s.low) + "," +
+           fmt(d.total_mean_s.high) + "\n";
+    md += "| " + name + " | " + fmt(100 * (m.success_rate - r.success_rate), 1) + " " + interval(d.success_rate, 100, 1) + " | " +
+          fmt(m.approach_mean_s - r.approach_mean_s) + " " + interval(d.approach_mean_s) + " | " + fmt(m.total_mean_s - r.total_mean_s) + " " + interval(d.total_mean_s) + " |\n";
+  }
+  writeWhole(fs::path(o.out) / "comparison.csv", csv);
+}
+
 void writeSummaries(const SuiteOptions& o, const std::vector<Config>& configs) {
   std::map<std::string, Aggregate> by_method;
+  std::map<std::string, std::vector<ConfigurationSample>> samples;  // per method, in scenario order
   std::string per_config = "scenario,method,trials,successes,success_rate,approach_time_mean_s,approach_time_std_s,"
                            "total_time_mean_s,total_time_std_s,jerk_median_mean,feasible\n";
   for (const Config& c : configs) {
     Aggregate a;
     for (const auto& r : c.results) a.add(r, c.feasible);
+    samples[c.method].push_back(sample(c));
     Aggregate& m = by_method[c.method];
     ++m.configs;
     m.feasible_configs += c.feasible;
@@ -118,13 +168,17 @@ void writeSummaries(const SuiteOptions& o, const std::vector<Config>& configs) {
                   fmt(stddev(a.approach)) + "," + fmt(mean(a.total)) + "," + fmt(stddev(a.total)) + "," +
                   fmt(mean(a.jerk_median)) + "," + (c.feasible ? "1" : "0") + "\n";
   }
+  std::map<std::string, SuiteIntervals> intervals;
   std::string csv = "method,configurations,episodes,successes,success_rate,approach_time_mean_s,approach_time_std_s,"
                     "total_time_mean_s,total_time_std_s,tcp_speed_median_mean,tcp_jerk_median_mean,min_hand_distance_mean_m,"
                     "occluded_fraction_mean,failures,feasible_configurations,feasible_episodes,feasible_successes,"
-                    "success_rate_feasible,human_contact_episodes,peak_contact_force_n\n";
+                    "success_rate_feasible,human_contact_episodes,peak_contact_force_n,success_rate_ci95_low,success_rate_ci95_high,"
+                    "approach_time_mean_ci95_low_s,approach_time_mean_ci95_high_s,total_time_mean_ci95_low_s,"
+                    "total_time_mean_ci95_high_s\n";
   std::string md = "# " + o.suite + " suite\n\nUp to " + std::to_string(o.max_trials) + " trials per configuration, until " +
                    std::to_string(o.successes) + " successes. Times over successful episodes (mean +- std), from the "
-                   "moment the human's hand reaches the handover pose. Feasible: the configurations where some grasp "
+                   "moment the human's hand reaches the handover pose; in brackets, 95% intervals of a bootstrap over "
+                   "configurations (bootstrap.h). Feasible: the configurations where some grasp "
                    "has a clear IK solution at its standoff and on the line in (`handover feasibility`); failures on "
                    "the others count as infeasible.\n\n"
                    "| method | success | feasible: success | approach time (s) | total time (s) | TCP speed median (m/s) | jerk median (m/s^3) | "
@@ -137,21 +191,25 @@ void writeSummaries(const SuiteOptions& o, const std::vector<Config>& configs) {
     for (const auto& [f, n] : a.failures) failures += (failures.empty() ? "" : " ") + f + ":" + std::to_string(n);
     const double rate = a.episodes ? double(a.successes) / a.episodes : NAN;
     const double feasible_rate = a.feasible_episodes ? double(a.feasible_successes) / a.feasible_episodes : NAN;
+    const SuiteIntervals& ci = intervals[name] = bootstrapIntervals(samples[name]);
     csv += name + "," + std::to_string(a.configs) + "," + std::to_string(a.episodes) + "," + std::to_string(a.successes) + "," +
            fmt(rate, 3) + "," + fmt(mean(a.approach)) + "," + fmt(stddev(a.approach)) + "," + fmt(mean(a.total)) + "," +
            fmt(stddev(a.total)) + "," + fmt(mean(a.speed_median), 3) + "," + fmt(mean(a.jerk_median), 3) + "," +
            fmt(mean(a.min_distance), 3) + "," + fmt(mean(a.occluded), 3) + "," + failures + "," +
            std::to_string(a.feasible_configs) + "," + std::to_string(a.feasible_episodes) + "," +
            std::to_string(a.feasible_successes) + "," + fmt(feasible_rate, 3) + "," + std::to_string(a.contact_episodes) +
-           "," + fmt(a.peak_force_n, 1) + "\n";
+           "," + fmt(a.peak_force_n, 1) + "," + fmt(ci.success_rate.low, 3) + "," + fmt(ci.success_rate.high, 3) + "," +
+           fmt(ci.approach_mean_s.low) + "," + fmt(ci.approach_mean_s.high) + "," + fmt(ci.total_mean_s.low) + "," +
+           fmt(ci.total_mean_s.high) + "\n";
     md += "| " + name + " | " + fmt(100 * rate, 1) + "% (" + std::to_string(a.successes) + "/" + std::to_string(a.episodes) +
-          ") | " + fmt(100 * feasible_rate, 1) + "% (" + std::to_string(a.feasible_successes) + "/" +
+          ") " + interval(ci.success_rate, 100, 1) + " | " + fmt(100 * feasible_rate, 1) + "% (" + std::to_string(a.feasible_successes) + "/" +
           std::to_string(a.feasible_episodes) + " in " + std::to_string(a.feasible_configs) + "/" + std::to_string(a.configs) +
-          " configurations) | " + fmt(mean(a.approach)) + " +- " + fmt(stddev(a.approach)) + " | " + fmt(mean(a.total)) + " +- " +
-          fmt(stddev(a.total)) + " | " + fmt(mean(a.speed_median), 3) + " | " + fmt(mean(a.jerk_median), 3) + " | " +
+          " configurations) | " + fmt(mean(a.approach)) + " +- " + fmt(stddev(a.approach)) + " " + interval(ci.approach_mean_s) +
+          " | " + fmt(mean(a.total)) + " +- " + fmt(stddev(a.total)) + " " + interval(ci.total_mean_s) + " | " + fmt(mean(a.speed_median), 3) + " | " + fmt(mean(a.jerk_median), 3) + " | " +
           fmt(mean(a.min_distance), 3) + " | " + fmt(mean(a.occluded), 3) + " | " + std::to_string(a.contact_episodes) +
           (a.contact_episodes ? " (" + fmt(a.peak_force_n, 1) + ")" : "") + " | " + failures + " |\n";
   }
+  writeComparison(o, samples, md);
   writeWhole(fs::path(o.out) / "summary.csv", csv);
   writeWhole(fs::path(o.out) / "summary.md", md);
   writeWhole(fs::path(o.out) / "configurations.csv", per_config);

@@ -21,7 +21,12 @@ struct Problem {
     Pose goal = chain.tipPose(pandaHome());
     goal.translation() += Eigen::Vector3d(0.25, 0.2, -0.15);
     goals.tcp_goals = {goal};
-    goals.hand = SphereObstacle{goal.translation() + Eigen::Vector3d(0.1, 0, 0), 0.08};
+    // The palm sphere and the capsules an episode's tracked joints give (fingers, thumb, forearm).
+    const Eigen::Vector3d palm = goal.translation() + Eigen::Vector3d(0.1, 0, 0);
+    goals.hand = HandObstacle{palm, 0.07};
+    goals.hand->addCapsule({palm, palm + Eigen::Vector3d(-0.02, 0.0, 0.09), 0.03});
+    goals.hand->addCapsule({palm, palm + Eigen::Vector3d(-0.03, -0.06, 0.03), 0.025});
+    goals.hand->addCapsule({palm + Eigen::Vector3d(0.05, 0, -0.02), palm + Eigen::Vector3d(0.3, 0, -0.08), 0.045});
     goals.camera = Eigen::Vector3d(0.1, -1.1, 0.9);
     goals.table = BoxObstacle{Eigen::Vector3d(0.35, 0, -0.025), Eigen::Vector3d(0.5, 0.6, 0.025)};
   }

@@ -39,7 +39,8 @@ V boxOutsideDistance2(const V p[3], const S c[3], const S h[3]) {
 // The segment a-b, its direction and inverse squared length computed once (the inner loops only project).
 template <typename S>
 struct Segment {
-  S a[3], ab[3], inv_len2;
+  S a[3] = {}, ab[3] = {}, inv_len2 = S(0);
+  Segment() = default;
   Segment(const S from[3], const S to[3]) {
     for (int r = 0; r < 3; ++r) {
       a[r] = from[r];

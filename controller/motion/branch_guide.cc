@@ -64,7 +64,7 @@ std::optional<Vec7> BranchGuide::update(double t, const Vec7& q, const std::vect
   const EnvironmentDistance table = [&](const Eigen::Vector3d& p) {
     return obstacles.table ? signedDistance(*obstacles.table, p) : std::numeric_limits<double>::infinity();
   };
-  // The table and the joint limits are walls. The hand sphere (a coarse model of the hand) and the
+  // The table and the joint limits are walls. The hand (sphere and capsules, a coarse model) and the
   // camera's view of it (the MPC's occlusion capsule) are costs the MPC weighs: they only rank the
   // configurations a detour may head for. (Measured: with the hand sphere as a wall, the guide gave up
   // on a cracker box held by its bottom that the MPC without it grasped.)
@@ -72,9 +72,7 @@ std::optional<Vec7> BranchGuide::update(double t, const Vec7& q, const std::vect
   auto penalty = [&](const Vec7& qq) {
     int n = 0;
     if (obstacles.hand)
-      n += !feasibility_.collision(qq, [&](const Eigen::Vector3d& p) {
-                              return (p - obstacles.hand->centre).norm() - obstacles.hand->radius;
-                            }).empty();
+      n += !feasibility_.collision(qq, [&](const Eigen::Vector3d& p) { return signedDistance(*obstacles.hand, p); }).empty();
     if (obstacles.hand && obstacles.camera && occlusion_radius_ > 0)
       n += !feasibility_.collision(qq, [&](const Eigen::Vector3d& p) {
                               return geometry::capsuleDistance(*obstacles.camera, obstacles.hand->centre, occlusion_radius_, p);
@@ -96,7 +94,7 @@ std::optional<Vec7> BranchGuide::update(double t, const Vec7& q, const std::vect
       return target_;
     }
   }
-  // No goal from here: the nearest clear configuration at any goal, those clear of the hand sphere and
+  // No goal from here: the nearest clear configuration at any goal, those clear of the hand and
   // out of the camera's view first.
   std::optional<Vec7> best;
   int best_penalty = 3;

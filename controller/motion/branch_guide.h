@@ -8,7 +8,7 @@
 // from there the grasp along the straight line in; when none does, it finds the nearest clear solution from seeded starts (GraspFeasibility) and
 // the MPC heads there as a joint goal (its joint-goal cost, as for going home, with every collision cost)
 // until within `arrive_rad` of it on every joint; then the pose goals again. Configurations clear of the
-// hand sphere and out of the camera's view of the hand (the occlusion capsule) are preferred. No configuration, or a detour that
+// hand (HandObstacle) and out of the camera's view of the hand (the occlusion capsule) are preferred. No configuration, or a detour that
 // stops getting closer, makes the goals unreachable: the task gives them up.
 #include <optional>
 #include <vector>

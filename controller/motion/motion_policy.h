@@ -11,7 +11,7 @@ namespace handover {
 
 // What the arm must keep clear of, updated as perception updates.
 struct MotionObstacles {
-  std::optional<SphereObstacle> hand;
+  std::optional<HandObstacle> hand;
   std::optional<Eigen::Vector3d> camera;  // with the hand: the occlusion capsule
   std::optional<BoxObstacle> table;
 };

@@ -30,7 +30,7 @@ ReactivePolicy::ReactivePolicy(const KinematicChain& chain, const ReactiveConfig
   frames_.reserve(chain.numFrames());
 }
 
-Vec7 ReactivePolicy::linkRepulsion(const Vec7& q, const SphereObstacle& hand) const {
+Vec7 ReactivePolicy::linkRepulsion(const Vec7& q, const HandObstacle& hand) const {
   const ReactiveConfig& c = config_;
   chain_.forward(q, frames_);
   Vec7 dq = Vec7::Zero();
@@ -38,10 +38,10 @@ Vec7 ReactivePolicy::linkRepulsion(const Vec7& q, const SphereObstacle& hand) co
     const Pose& T_link = frames_[link.frame];
     for (int s = link.first; s < link.first + link.count; ++s) {
       const Eigen::Vector3d p = T_link * Eigen::Vector3d(collision_->spheres[s].head<3>());
-      const Eigen::Vector3d away = p - hand.centre;
-      const double d = away.norm() - hand.radius - collision_->spheres[s][3];
-      if (d >= c.repulsion_distance || away.norm() < 1e-9) continue;
-      const Eigen::Vector3d v = c.repulsion_gain * c.max_speed * (1 - std::max(d, 0.0) / c.repulsion_distance) * away.normalized();
+      const HandDistance h = handDistance(hand, p);
+      const double d = h.distance - collision_->spheres[s][3];
+      if (d >= c.repulsion_distance || h.away.isZero()) continue;
+      const Eigen::Vector3d v = c.repulsion_gain * c.max_speed * (1 - std::max(d, 0.0) / c.repulsion_distance) * h.away;
       // Point Jacobian's transpose: joint i (rotating about its frame's origin) moves p by axis x (p - origin).
       for (int f = 1; f <= link.frame; ++f) {
         const KinematicChain::Frame& frame = chain_.frame(f);
@@ -66,13 +66,12 @@ Vec7 ReactivePolicy::towardPose(const Vec7& q, const Pose& goal, double speed_ca
 
   if (obstacles) {
     if (obstacles->hand) {
-      // The TCP and the wrist (the hand's origin, 0.1 m behind the TCP) are pushed off the hand sphere.
+      // The TCP and the wrist (the hand's origin, 0.1 m behind the TCP) are pushed off the hand.
       const Eigen::Vector3d tcp = T.translation(), wrist = tcp - 0.1 * T.linear().col(2);
       for (const Eigen::Vector3d& p : {tcp, wrist}) {
-        const Eigen::Vector3d away = p - obstacles->hand->centre;
-        const double d = away.norm() - obstacles->hand->radius;
-        if (d < c.repulsion_distance && away.norm() > 1e-9)
-          v += c.repulsion_gain * c.max_speed * (1 - std::max(d, 0.0) / c.repulsion_distance) * away.normalized();
+        const HandDistance h = handDistance(*obstacles->hand, p);
+        if (h.distance < c.repulsion_distance && !h.away.isZero())
+          v += c.repulsion_gain * c.max_speed * (1 - std::max(h.distance, 0.0) / c.repulsion_distance) * h.away;
       }
     }
     if (obstacles->table) {

@@ -1,10 +1,10 @@
 #pragma once
-// The baseline's motion (Yang et al. 2021 drove the Panda with Riemannian Motion Policies toward the
-// standoff; their gains are not published). A reactive controller with the same ingredients:
+// The task-space attractor (methods attractor, attractor-r; the project's first baseline, before RMPflow,
+// rmpflow_policy.h) and every method's straight lines and holds. A reactive controller:
 //  - task-space attractor to the (first) TCP goal: v = k_p e_p, w = k_r e_R, each capped (max_speed is
 //    set to match the MPC's typical TCP speed, so methods compare at equal speed);
-//  - repulsion of the TCP and the wrist from the hand sphere within `repulsion_distance`, and from the
-//    table top below `table_clearance`; with a collision model, every link sphere near the hand sphere is
+//  - repulsion of the TCP and the wrist from the hand (HandObstacle) within `repulsion_distance`, and from the
+//    table top below `table_clearance`; with a collision model, every link sphere near the hand is
 //    pushed off it too (through its point Jacobian's transpose, as RMPflow's body-collision policies do);
 //  - joint velocities by damped least squares, a null-space pull toward home and away from joint limits;
 //  - a joint-space attractor for joint goals; a straight line (attractor without repulsion, `line_speed`)
@@ -27,7 +27,7 @@ struct ReactiveConfig {
   double max_speed = 0.29;        // m/s, TCP: the MPC's typical peak (median p95 TCP speed, location suite)
   double max_angular_speed = 1.0; // rad/s
   double line_speed = 0.12;       // m/s, kLine
-  double repulsion_distance = 0.12;  // m from the hand sphere's surface
+  double repulsion_distance = 0.12;  // m from the hand's surface
   double repulsion_gain = 1.0;    // times max_speed at contact
   double table_clearance = 0.06;  // m, TCP above the table top
   double damping = 0.05;          // DLS lambda
@@ -49,7 +49,7 @@ class ReactivePolicy final : public MotionPolicy {
 
  private:
   Vec7 towardPose(const Vec7& q, const Pose& goal, double speed_cap, const MotionObstacles* obstacles) const;
-  Vec7 linkRepulsion(const Vec7& q, const SphereObstacle& hand) const;
+  Vec7 linkRepulsion(const Vec7& q, const HandObstacle& hand) const;
 
   const KinematicChain& chain_;
   const CollisionModel* collision_;

@@ -107,7 +107,7 @@ Vec7 RmpflowPolicy::acceleration(const Vec7& q, const Vec7& dq, const Pose* goal
     root.A += Mat7::Identity();
     root.b += 2 * std::sqrt(c.k_joint) * (scale * v - dq);
   }
-  // Collision leaves: every link sphere against the hand sphere and the table box.
+  // Collision leaves: every link sphere against the hand (its nearest part) and the table box.
   chain_.forward(q, frames_);
   for (const CollisionModel::Link& link : collision_.links) {
     const Pose& T_link = frames_[link.frame];
@@ -127,8 +127,8 @@ Vec7 RmpflowPolicy::acceleration(const Vec7& q, const Vec7& dq, const Pose* goal
         root.addScalar(Jd, m, f);
       };
       if (obstacles.hand) {
-        const Eigen::Vector3d away = p - obstacles.hand->centre;
-        if (away.norm() > 1e-9) leaf(away.norm() - obstacles.hand->radius - radius, away.normalized(), c.hand_radius);
+        const HandDistance h = handDistance(*obstacles.hand, p);  // the nearest of the hand's parts
+        if (!h.away.isZero()) leaf(h.distance - radius, h.away, c.hand_radius);
       }
       if (obstacles.table)  // the table's top face: its normal is up
         leaf(signedDistance(*obstacles.table, p) - radius, Eigen::Vector3d::UnitZ(), c.table_radius);

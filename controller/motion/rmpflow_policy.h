@@ -6,7 +6,7 @@
 //  - target attractor on the TCP position: f = k_d (v_max s(e) - xd), s the soft normalisation of the
 //    error e (|s| -> 1 far away, linear near the goal), metric growing near the goal;
 //  - target attractor on the TCP orientation (angular velocity space, the same form, w_max);
-//  - collision avoidance for every link sphere against the hand sphere and the table box: on the signed
+//  - collision avoidance for every link sphere against the hand (its nearest part) and the table box: on the signed
 //    distance d, f = a (1 - d/r)^2 / (d/r) - b min(dd, 0), metric w(d) = (r - d)^2 / d inside the radius r;
 //  - joint-limit avoidance per joint of the same form, in the outer 10% of each range;
 //  - a C-space default: toward home with damping, small metric (the redundancy resolution).
@@ -29,7 +29,7 @@ struct RmpflowConfig {
   double k_damping = 10.0;          // 1/s toward the desired task velocity
   double goal_metric_far = 1.0, goal_metric_near = 10.0, goal_metric_radius = 0.1;  // -, -, m
   double rotation_metric = 0.3;     // (m/rad)^2 against position
-  double hand_radius = 0.1;         // m of influence beyond the hand sphere
+  double hand_radius = 0.1;         // m of influence beyond the hand
   double table_radius = 0.05;       // m above the table top
   double repulsion = 4.0;           // m/s^2 at half the influence radius: a (1 - 1/2)^2 / (1/2) = a / 2
   double repulsion_damping = 20.0;  // 1/s on approach

@@ -20,6 +20,17 @@ void PreparedGoals<S>::prepare(const MpcGoals& g) {
   if (has_hand) {
     for (int r = 0; r < 3; ++r) hand_c[r] = static_cast<S>(g.hand->centre[r]);
     hand_r = static_cast<S>(g.hand->radius);
+    num_hand_capsules = g.hand->num_capsules;
+    for (int i = 0; i < num_hand_capsules; ++i) {
+      const CapsuleObstacle& c = g.hand->capsules[i];
+      for (int r = 0; r < 3; ++r) {
+        hand_a[i][r] = static_cast<S>(c.a[r]);
+        hand_b[i][r] = static_cast<S>(c.b[r]);
+      }
+      hand_cap_r[i] = static_cast<S>(c.radius);
+    }
+  } else {
+    num_hand_capsules = 0;
   }
   has_camera = g.camera.has_value();
   if (has_camera)

@@ -11,7 +11,7 @@ namespace handover {
 struct MpcGoals {
   std::vector<Pose> tcp_goals;            // TCP goal set in the base frame (one pose: a single goal)
   std::optional<Vec7> q_goal;             // joint-space goal (Drop, going home)
-  std::optional<SphereObstacle> hand;     // the human hand
+  std::optional<HandObstacle> hand;       // the human hand
   std::optional<Eigen::Vector3d> camera;  // camera origin: the occlusion capsule runs from it to the hand
   std::optional<BoxObstacle> table;
   double held_radius = -1;                // m around the TCP kept from the table: a held object (-1: none)
@@ -27,7 +27,9 @@ struct PreparedGoals {
   bool has_q_goal = false;
   S q_goal[kDof];
   bool has_hand = false;
-  S hand_c[3], hand_r = 0;
+  S hand_c[3], hand_r = 0;  // the palm sphere
+  int num_hand_capsules = 0;
+  S hand_a[HandObstacle::kMaxCapsules][3], hand_b[HandObstacle::kMaxCapsules][3], hand_cap_r[HandObstacle::kMaxCapsules];
   bool has_camera = false;
   S camera[3];
   bool has_table = false;

@@ -67,7 +67,7 @@ void HandoverPipeline::onHand(const HandObservation& hand) {
   task_->onHand(hand);
   // A lost hand keeps its last known place as the obstacle; an older observation changes nothing.
   if (hand.tracked && hand.time > hand_time_) {
-    obstacles_.hand = SphereObstacle{hand.p_base_hand, config_.hand_sphere_radius};
+    obstacles_.hand = handObstacle(hand, config_.hand);
     hand_time_ = hand.time;
   }
 }

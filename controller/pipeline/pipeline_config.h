@@ -6,6 +6,7 @@
 #include "controller/motion/line_proposal.h"
 #include "controller/motion/reactive_policy.h"
 #include "controller/motion/rmpflow_policy.h"
+#include "controller/pipeline/hand_obstacle_model.h"
 #include "controller/mpc/cost_factory.h"
 #include "controller/mpc/mpc_config.h"
 #include "controller/task/contact_detector.h"
@@ -24,9 +25,10 @@ struct PipelineConfig {
   ReactiveConfig reactive;           // the attractor baseline's motion, and every method's Grasp lines
   RmpflowConfig rmpflow;             // RMPflow's (the rmpflow methods)
   ForceThresholdConfig contact;
-  double hand_sphere_radius = 0.07;  // m: the tracked hand as an obstacle sphere
+  HandModelConfig hand;              // the tracked hand as obstacles
 };
 // Sections mppi, costs, proposal, branch_guide, task, selection, reactive, rmpflow, contact, obstacles.
+// (obstacles: the hand model's radii).
 void fields(ConfigFields& f, PipelineConfig& c);
 
 }  // namespace handover

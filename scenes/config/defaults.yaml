@@ -239,6 +239,10 @@ contact:
   force_threshold_n: 4
   consecutive: 5                   # periods above the threshold before it fires
 
-# The obstacle model built from perception.
+# The obstacle model built from perception: the tracked hand as a sphere on the palm centre and capsules
+# on the tracked joints (0: that part left out).
 obstacles:
-  hand_sphere_radius: 0.07         # m: the tracked hand as a sphere
+  hand_sphere_radius: 0.07         # m, on the palm centre
+  finger_radius: 0.03              # m, palm centre to the middle fingertip
+  thumb_radius: 0.025              # m, palm centre to the thumb tip
+  forearm_radius: 0.045            # m, wrist to elbow

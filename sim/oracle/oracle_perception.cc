@@ -40,14 +40,21 @@ std::vector<GraspCandidate> OracleGraspSource::generate(double /*t: the world's 
 }
 
 OracleHandTracker::OracleHandTracker(HandoverWorld& world, double noise, uint64_t seed)
-    : world_(world), noise_(noise), rng_(seed) {}
+    : world_(world), noise_(noise), rng_(seed), rng_joints_(seed ^ 0x9e3779b97f4a7c15ull),
+      keypoints_(handKeypoints(world.scenario().hand, world.scenario().holdingWay().grip)) {}
 
 HandObservation OracleHandTracker::observe(double t) {
   std::normal_distribution<double> n(0, noise_);
   HandObservation o;
   o.time = t;
   o.tracked = true;
-  o.p_base_hand = world_.human().palmPose().translation() + Eigen::Vector3d(n(rng_), n(rng_), n(rng_));
+  const Pose T_palm = world_.human().palmPose();
+  o.p_base_hand = T_palm.translation() + Eigen::Vector3d(n(rng_), n(rng_), n(rng_));
+  auto noisy = [&](const Eigen::Vector3d& p) { return Eigen::Vector3d(T_palm * p + Eigen::Vector3d(n(rng_joints_), n(rng_joints_), n(rng_joints_))); };
+  o.p_base_wrist = noisy(keypoints_.wrist);
+  o.p_base_elbow = noisy(keypoints_.elbow);
+  o.p_base_handtip = noisy(keypoints_.tip);
+  o.p_base_thumb = noisy(keypoints_.thumb);
   return o;
 }
 

@@ -3,7 +3,8 @@
 //  - OracleGraspSource: antipodal grasps on the object's true geometry, moved with its true pose plus
 //    seeded pose noise, without those where the open gripper would touch the human hand or the table, or
 //    that approach from behind the object;
-//  - OracleHandTracker: the palm centre with seeded noise (body tracking).
+//  - OracleHandTracker: the palm centre, wrist, elbow, middle fingertip and thumb tip with seeded noise
+//    (body tracking).
 #include <random>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "sim/oracle/antipodal_grasps.h"
 #include "sim/oracle/open_gripper_clearance.h"
 #include "sim/mujoco/handover_world.h"
+#include "sim/scenario/hand_keypoints.h"
 #include "sim/scenario/shape_distance.h"
 
 namespace handover {
@@ -55,7 +57,8 @@ class OracleHandTracker final : public HandTracker {
  private:
   HandoverWorld& world_;
   double noise_;
-  std::mt19937_64 rng_;
+  std::mt19937_64 rng_, rng_joints_;  // the palm's noise; the other joints' (their own stream)
+  HandKeypoints keypoints_;          // palm frame
 };
 
 }  // namespace handover

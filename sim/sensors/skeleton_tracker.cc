@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/scenario/hand_keypoints.h"
+
 namespace handover {
 
 void fields(ConfigFields& f, SkeletonTrackerConfig& c) {
@@ -14,19 +16,16 @@ void fields(ConfigFields& f, SkeletonTrackerConfig& c) {
 }
 
 SkeletonTracker::SkeletonTracker(HandoverWorld& world, const SkeletonTrackerConfig& config, uint64_t seed)
-    : world_(world), config_(config), rng_(seed) {
+    : world_(world), config_(config), rng_(seed), rng_tips_(seed ^ 0x9e3779b97f4a7c15ull) {
   const Scenario& s = world.scenario();
-  const HandModel& hand = s.hand;
-  const Eigen::Vector3d& h = hand.palm_half_extents;
-  palm_wrist_ = Eigen::Vector3d(-h.x(), 0, -h.z());
-  palm_elbow_ = Eigen::Vector3d(-h.x() - hand.forearm_length, 0, -h.z());
-  palm_tip_ = palm_thumb_ = Eigen::Vector3d(h.x(), 0, -h.z());
-  for (const HandPrimitive& p : hand.posed(s.holdingWay().grip)) {
-    if (p.name == "middle3") palm_tip_ = p.to;
-    if (p.name == "thumb3") palm_thumb_ = p.to;
-  }
+  const HandKeypoints k = handKeypoints(s.hand, s.holdingWay().grip);
+  palm_wrist_ = k.wrist;
+  palm_elbow_ = k.elbow;
+  palm_tip_ = k.tip;
+  palm_thumb_ = k.thumb;
   std::normal_distribution<double> n(0, config.bias);
   for (Eigen::Vector3d* b : {&bias_palm_, &bias_wrist_, &bias_elbow_}) *b = Eigen::Vector3d(n(rng_), n(rng_), n(rng_));
+  for (Eigen::Vector3d* b : {&bias_tip_, &bias_thumb_}) *b = Eigen::Vector3d(n(rng_tips_), n(rng_tips_), n(rng_tips_));
 }
 
 bool SkeletonTracker::visible(const RgbdFrame& frame, const Eigen::Vector3d& p_base) const {
@@ -59,6 +58,7 @@ HandObservation SkeletonTracker::observe(double t, const RgbdFrame* depth) {
   auto jitter = [&] { return Eigen::Vector3d(n(rng_), n(rng_), n(rng_)); };
   // Every draw is made each frame, so that the stream does not depend on visibility.
   const Eigen::Vector3d j_palm = jitter(), j_wrist = jitter(), j_elbow = jitter();
+  const Eigen::Vector3d j_tip(n(rng_tips_), n(rng_tips_), n(rng_tips_)), j_thumb(n(rng_tips_), n(rng_tips_), n(rng_tips_));
   auto report = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& bias, const Eigen::Vector3d& j, bool seen) {
     return Eigen::Vector3d(p + bias + (seen ? config_.jitter : config_.predicted_jitter) * j);
   };
@@ -69,6 +69,8 @@ HandObservation SkeletonTracker::observe(double t, const RgbdFrame* depth) {
   o.p_base_hand = report(palm, bias_palm_, j_palm, visibility_.palm);
   o.p_base_wrist = report(wrist, bias_wrist_, j_wrist, visibility_.wrist);
   o.p_base_elbow = report(elbow, bias_elbow_, j_elbow, false);
+  o.p_base_handtip = report(T_palm * palm_tip_, bias_tip_, j_tip, visibility_.tip);
+  o.p_base_thumb = report(T_palm * palm_thumb_, bias_thumb_, j_thumb, visibility_.thumb);
   return o;
 }
 

@@ -8,7 +8,8 @@
 // reported with an offset drawn once per episode (`bias`: the SDK's systematic error) plus jitter per
 // frame, `jitter` when visible and `predicted_jitter` when occluded but predicted from the others; the
 // hand is lost (not tracked) when none of palm, wrist and fingertip is visible, e.g. behind the robot's
-// arm. All draws come from a seeded stream.
+// arm. All draws come from seeded streams (the fingertip's and the thumb's from their own, so that
+// reporting them left the other joints' draws as they were).
 #include <random>
 
 #include "controller/common/config_fields.h"
@@ -48,9 +49,9 @@ class SkeletonTracker {
 
   HandoverWorld& world_;
   SkeletonTrackerConfig config_;
-  std::mt19937_64 rng_;
+  std::mt19937_64 rng_, rng_tips_;
   Eigen::Vector3d palm_wrist_, palm_elbow_, palm_tip_, palm_thumb_;  // in the palm frame
-  Eigen::Vector3d bias_palm_, bias_wrist_, bias_elbow_;
+  Eigen::Vector3d bias_palm_, bias_wrist_, bias_elbow_, bias_tip_, bias_thumb_;
   SkeletonVisibility visibility_;
   Eigen::Vector3d truth_ = Eigen::Vector3d::Zero();
 };

@@ -108,30 +108,55 @@ struct TableShape {
   static V distanceFromNear2(const V p[3], const V&, const Params<S>& P) { return distance(p, P); }  // inside: not from d2
 };
 
+// The hand: the palm sphere and the capsules over the fingers, the thumb and the forearm (HandObstacle).
+// Culling tests the nearest part's core against the largest radius; the cost is the exact distance to the
+// nearest part's surface.
 struct HandShape {
   template <typename S>
   struct Params {
     S c[3], r;
+    int n;
+    geometry::Segment<S> capsule[HandObstacle::kMaxCapsules];
+    S capsule_r[HandObstacle::kMaxCapsules];
+    S largest;
   };
   template <typename S>
   bool active(const PreparedGoals<S>& g) const { return g.has_hand; }
   template <typename S>
-  Params<S> params(const PreparedGoals<S>& g) const { return {{g.hand_c[0], g.hand_c[1], g.hand_c[2]}, g.hand_r}; }
+  Params<S> params(const PreparedGoals<S>& g) const {
+    Params<S> P{{g.hand_c[0], g.hand_c[1], g.hand_c[2]}, g.hand_r, g.num_hand_capsules, {}, {}, g.hand_r};
+    for (int i = 0; i < P.n; ++i) {
+      P.capsule[i] = geometry::Segment<S>(g.hand_a[i], g.hand_b[i]);
+      P.capsule_r[i] = g.hand_cap_r[i];
+      P.largest = std::max(P.largest, P.capsule_r[i]);
+    }
+    return P;
+  }
   template <typename S>
-  static S size(const Params<S>& P) { return P.r; }
+  static S size(const Params<S>& P) { return P.largest; }
   template <typename S>
   static S held(const PreparedGoals<S>&) { return S(-1); }
   template <typename V, typename S>
   static V near2(const V p[3], const Params<S>& P) {
     const V dx = p[0] - P.c[0], dy = p[1] - P.c[1], dz = p[2] - P.c[2];
-    return dx * dx + dy * dy + dz * dz;
+    V d2 = dx * dx + dy * dy + dz * dz;
+    for (int i = 0; i < P.n; ++i) d2 = simd::vmin(d2, P.capsule[i].distance2(p));
+    return d2;
   }
   template <typename V, typename S>
   static V cull2(const V p[3], const Params<S>& P) { return near2(p, P); }
   template <typename V, typename S>
-  static V distance(const V p[3], const Params<S>& P) { return simd::vsqrt(near2(p, P)) - P.r; }
+  static V distance(const V p[3], const Params<S>& P) {
+    const V dx = p[0] - P.c[0], dy = p[1] - P.c[1], dz = p[2] - P.c[2];
+    V d = simd::vsqrt(dx * dx + dy * dy + dz * dz) - P.r;
+    for (int i = 0; i < P.n; ++i) d = simd::vmin(d, simd::vsqrt(P.capsule[i].distance2(p)) - P.capsule_r[i]);
+    return d;
+  }
   template <typename V, typename S>
-  static V distanceFromNear2(const V*, const V& d2, const Params<S>& P) { return simd::vsqrt(d2) - P.r; }
+  static V distanceFromNear2(const V p[3], const V& d2, const Params<S>& P) {
+    if (P.n == 0) return simd::vsqrt(d2) - P.r;  // the palm sphere alone
+    return distance(p, P);
+  }
 };
 
 // The capsule from the camera to the hand centre: the robot must not come between them.
