@@ -27,7 +27,10 @@ inline void fields(ConfigFields& f, ObstacleCostConfig& c) {
 // Shape provides active(g); params(g): its parameters for this iteration as scalars (derived ones computed
 // once per call, held in registers); near2(p, P): the squared distance from a point to the shape's core
 // (point, segment, box) and size(P) its radius around that core, for the culling tests; distance(p, P)
-// the signed distance to its surface and distanceFromNear2(p, d2, P) the same from near2's value.
+// the signed distance to its surface and distanceFromNear2(p, d2, P) the same from near2's value;
+// narrow(P, c, reach) the parameters with only the parts a sphere of that centre and radius may reach
+// (a shape of one part returns P) and none(P) whether no part is left; cullSize(P) the radius around
+// cull2's core that holds the whole shape.
 template <typename Shape>
 class SphereObstacleCost final : public CostTermT<SphereObstacleCost<Shape>> {
  public:
@@ -39,7 +42,6 @@ class SphereObstacleCost final : public CostTermT<SphereObstacleCost<Shape>> {
     if (!shape_.active(g)) return;
     const auto P = shape_.params(g);
     const S margin = static_cast<S>(c_.margin);
-    const S size = Shape::size(P);
     V sum = V{};
     const CollisionModel& cm = kin_.collision();
     const int links = static_cast<int>(cm.links.size());
@@ -47,26 +49,32 @@ class SphereObstacleCost final : public CostTermT<SphereObstacleCost<Shape>> {
     // all of them: most steps no link is near, and the tests overlap. On squared distances (no square
     // root: this runs for every link and step); radii widened by 1e-5 against rounding.
     std::uint32_t near_links = 0;
+    const S cull_size = Shape::cullSize(P);
     for (int l = 0; l < links; ++l) {
-      const S bound = (kin_.boundRadius<S>(l) + margin + size) * S(1.00001);
+      const S bound = (kin_.boundRadius<S>(l) + margin + cull_size) * S(1.00001);
       near_links |= static_cast<std::uint32_t>(simd::anyPositive(bound * bound - Shape::cull2(k.bound[l], P))) << l;
     }
     for (int l = 0; near_links != 0 && l < links; ++l) {
       if (!(near_links & (1u << l))) continue;
+      // Only the shape's parts this link's bounding sphere reaches (Shape::narrow): those it drops are
+      // farther than reach from every sphere of the link, so they change no cost.
+      const auto Pl = Shape::narrow(P, k.bound[l], kin_.boundRadius<S>(l) + margin);
+      if (Shape::none(Pl)) continue;
+      const S size_l = Shape::size(Pl);
       kin_.needSpheres(k, l);
       const auto& groups = kin_.groups(l);
       for (int gi = 0; gi < static_cast<int>(groups.size()); ++gi) {
         if (groups.size() > 1) {
           V centre[3];
           kin_.groupCentre(k, l, gi, centre);
-          const S reach = kin_.groupRadius<S>(l, gi) + margin + size;
-          if (!simd::anyPositive(reach * reach - Shape::near2(centre, P))) continue;
+          const S reach = kin_.groupRadius<S>(l, gi) + margin + size_l;
+          if (!simd::anyPositive(reach * reach - Shape::near2(centre, Pl))) continue;
         }
         for (int i = groups[gi].first; i < groups[gi].first + groups[gi].count; ++i) {
           const int s = kin_.groupSpheres()[i];
           const S reach = kin_.radius<S>(s) + margin;
-          const V d2 = Shape::near2(k.sphere[s], P);
-          sum = sum + simd::vmax(reach - Shape::distanceFromNear2(k.sphere[s], d2, P), V{});
+          const V d2 = Shape::near2(k.sphere[s], Pl);
+          sum = sum + simd::vmax(reach - Shape::distanceFromNear2(k.sphere[s], d2, Pl), V{});
         }
       }
     }
@@ -96,6 +104,12 @@ struct TableShape {
   template <typename S>
   static S size(const Params<S>&) { return S(0); }
   // A held object keeps this far (m) from the table around the TCP (negative: nothing held).
+  template <typename V, typename S>
+  static const Params<S>& narrow(const Params<S>& P, const V*, S) { return P; }
+  template <typename S>
+  static S cullSize(const Params<S>& P) { return size(P); }
+  template <typename S>
+  static bool none(const Params<S>&) { return false; }
   template <typename S>
   static S held(const PreparedGoals<S>& g) { return g.held_radius; }
   template <typename V, typename S>
@@ -115,46 +129,94 @@ struct HandShape {
   template <typename S>
   struct Params {
     S c[3], r;
+    bool sphere;  // the palm sphere is a part (narrow may drop it)
     int n;
     geometry::Segment<S> capsule[HandObstacle::kMaxCapsules];
     S capsule_r[HandObstacle::kMaxCapsules];
     S largest;
+    S bound_c[3], bound_r;  // a sphere holding every part: one test per link first
   };
   template <typename S>
   bool active(const PreparedGoals<S>& g) const { return g.has_hand; }
   template <typename S>
   Params<S> params(const PreparedGoals<S>& g) const {
-    Params<S> P{{g.hand_c[0], g.hand_c[1], g.hand_c[2]}, g.hand_r, g.num_hand_capsules, {}, {}, g.hand_r};
+    Params<S> P{{g.hand_c[0], g.hand_c[1], g.hand_c[2]}, g.hand_r, true, g.num_hand_capsules, {}, {}, g.hand_r, {}, S(0)};
+    S sum[3] = {P.c[0], P.c[1], P.c[2]};
     for (int i = 0; i < P.n; ++i) {
       P.capsule[i] = geometry::Segment<S>(g.hand_a[i], g.hand_b[i]);
       P.capsule_r[i] = g.hand_cap_r[i];
       P.largest = std::max(P.largest, P.capsule_r[i]);
+      for (int r = 0; r < 3; ++r) sum[r] += S(0.5) * (g.hand_a[i][r] + g.hand_b[i][r]);
     }
+    for (int r = 0; r < 3; ++r) P.bound_c[r] = sum[r] / S(1 + P.n);
+    auto reach = [&](const S* q, S radius) {
+      const S dx = q[0] - P.bound_c[0], dy = q[1] - P.bound_c[1], dz = q[2] - P.bound_c[2];
+      P.bound_r = std::max(P.bound_r, std::sqrt(dx * dx + dy * dy + dz * dz) + radius);
+    };
+    reach(P.c, P.r);
+    for (int i = 0; i < P.n; ++i) {
+      reach(g.hand_a[i], P.capsule_r[i]);
+      reach(g.hand_b[i], P.capsule_r[i]);
+    }
+    P.bound_r *= S(1.00001);  // float rounding of the centre must not make the bound miss a part
     return P;
   }
+  template <typename V, typename S>
+  static V sphere2(const V p[3], const Params<S>& P) {
+    const V dx = p[0] - P.c[0], dy = p[1] - P.c[1], dz = p[2] - P.c[2];
+    return dx * dx + dy * dy + dz * dz;
+  }
+  template <typename V, typename S>
+  static Params<S> narrow(const Params<S>& P, const V c[3], S reach) {
+    Params<S> Q = P;
+    Q.n = 0;
+    Q.largest = S(0);
+    auto near = [&](const V& d2, S r) {
+      const S b = (reach + r) * S(1.00001);
+      return simd::anyPositive(b * b - d2);
+    };
+    Q.sphere = P.sphere && near(sphere2(c, P), P.r);
+    if (Q.sphere) Q.largest = P.r;
+    for (int i = 0; i < P.n; ++i)
+      if (near(P.capsule[i].distance2(c), P.capsule_r[i])) {
+        Q.capsule[Q.n] = P.capsule[i];
+        Q.capsule_r[Q.n++] = P.capsule_r[i];
+        Q.largest = std::max(Q.largest, P.capsule_r[i]);
+      }
+    return Q;
+  }
+  template <typename S>
+  static bool none(const Params<S>& P) { return !P.sphere && P.n == 0; }
   template <typename S>
   static S size(const Params<S>& P) { return P.largest; }
   template <typename S>
   static S held(const PreparedGoals<S>&) { return S(-1); }
+  // The nearest part's core (for culling, against the largest radius).
   template <typename V, typename S>
   static V near2(const V p[3], const Params<S>& P) {
-    const V dx = p[0] - P.c[0], dy = p[1] - P.c[1], dz = p[2] - P.c[2];
-    V d2 = dx * dx + dy * dy + dz * dz;
+    V d2 = P.sphere ? sphere2(p, P) : V{} + S(1e30);
     for (int i = 0; i < P.n; ++i) d2 = simd::vmin(d2, P.capsule[i].distance2(p));
     return d2;
   }
+  // The links against the bounding sphere of the whole hand; narrow then tests the parts.
   template <typename V, typename S>
-  static V cull2(const V p[3], const Params<S>& P) { return near2(p, P); }
+  static V cull2(const V p[3], const Params<S>& P) {
+    const V dx = p[0] - P.bound_c[0], dy = p[1] - P.bound_c[1], dz = p[2] - P.bound_c[2];
+    return dx * dx + dy * dy + dz * dz;
+  }
+  template <typename S>
+  static S cullSize(const Params<S>& P) { return P.bound_r; }
   template <typename V, typename S>
   static V distance(const V p[3], const Params<S>& P) {
-    const V dx = p[0] - P.c[0], dy = p[1] - P.c[1], dz = p[2] - P.c[2];
-    V d = simd::vsqrt(dx * dx + dy * dy + dz * dz) - P.r;
+    V d = P.sphere ? simd::vsqrt(sphere2(p, P)) - P.r : V{} + S(1e30);
     for (int i = 0; i < P.n; ++i) d = simd::vmin(d, simd::vsqrt(P.capsule[i].distance2(p)) - P.capsule_r[i]);
     return d;
   }
+  // One part left: from near2's value; else each part's own distance.
   template <typename V, typename S>
   static V distanceFromNear2(const V p[3], const V& d2, const Params<S>& P) {
-    if (P.n == 0) return simd::vsqrt(d2) - P.r;  // the palm sphere alone
+    if (P.n == 0) return simd::vsqrt(d2) - P.r;
+    if (!P.sphere && P.n == 1) return simd::vsqrt(d2) - P.capsule_r[0];
     return distance(p, P);
   }
 };
@@ -175,6 +237,12 @@ struct OcclusionShape {
   }
   template <typename S>
   static S size(const Params<S>& P) { return P.radius; }
+  template <typename V, typename S>
+  static const Params<S>& narrow(const Params<S>& P, const V*, S) { return P; }
+  template <typename S>
+  static S cullSize(const Params<S>& P) { return size(P); }
+  template <typename S>
+  static bool none(const Params<S>&) { return false; }
   template <typename S>
   static S held(const PreparedGoals<S>&) { return S(-1); }
   template <typename V, typename S>
