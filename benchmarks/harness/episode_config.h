@@ -28,7 +28,7 @@ struct EpisodeConfig {
   ModuleRate segmentation{9, 0.05};      // vision: a frame is rendered and segmented at this rate
   ModuleRate grasp_generation{5, 0.15};  // oracle: segmentation and grasp generation as one delay
   int camera_width = 640, camera_height = 360;  // vision: the rendered frames
-  double tracker_noise = 0.003;          // m, the oracle's palm
+  double tracker_noise = 0.003;          // m, the oracle's joints
   double place_hold_distance = 0.1;      // m: at opening, the object must be this close to the TCP
   OracleGraspConfig oracle;
   FeasibilityConfig feasibility;         // which configurations can be done at all (feasibility.h)

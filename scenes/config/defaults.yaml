@@ -12,7 +12,7 @@ episode:
   segmentation: {rate_hz: 9, latency_s: 0.05}       # vision: a frame rendered and segmented
   grasp_generation: {rate_hz: 5, latency_s: 0.15}   # oracle: segmentation and grasp generation as one delay
   camera: {width: 640, height: 360}  # vision: the rendered frames
-  tracker_noise: 0.003             # m, per axis, of the oracle's palm position
+  tracker_noise: 0.003             # m, per axis, of the oracle's joint positions (palm, wrist, elbow, tips)
   place_hold_distance: 0.1         # m (plus the object's bounding radius): still held when the gripper opens
 
 # Perception from simulator truth.

@@ -90,7 +90,18 @@ class SphereObstacleCost final : public CostTermT<SphereObstacleCost<Shape>> {
   Shape shape_;
 };
 
-struct TableShape {
+// Shapes of one part: nothing to narrow, and the radius around the core holds all of it.
+template <typename Shape>
+struct OnePart {
+  template <typename V, typename S, typename P>
+  static const P& narrow(const P& params, const V*, S) { return params; }
+  template <typename P>
+  static auto cullSize(const P& params) { return Shape::size(params); }
+  template <typename P>
+  static bool none(const P&) { return false; }
+};
+
+struct TableShape : OnePart<TableShape> {
   template <typename S>
   struct Params {
     S c[3], h[3];
@@ -104,12 +115,6 @@ struct TableShape {
   template <typename S>
   static S size(const Params<S>&) { return S(0); }
   // A held object keeps this far (m) from the table around the TCP (negative: nothing held).
-  template <typename V, typename S>
-  static const Params<S>& narrow(const Params<S>& P, const V*, S) { return P; }
-  template <typename S>
-  static S cullSize(const Params<S>& P) { return size(P); }
-  template <typename S>
-  static bool none(const Params<S>&) { return false; }
   template <typename S>
   static S held(const PreparedGoals<S>& g) { return g.held_radius; }
   template <typename V, typename S>
@@ -222,7 +227,7 @@ struct HandShape {
 };
 
 // The capsule from the camera to the hand centre: the robot must not come between them.
-struct OcclusionShape {
+struct OcclusionShape : OnePart<OcclusionShape> {
   double radius = 0.05;  // m, of the capsule
   template <typename S>
   struct Params {
@@ -237,12 +242,6 @@ struct OcclusionShape {
   }
   template <typename S>
   static S size(const Params<S>& P) { return P.radius; }
-  template <typename V, typename S>
-  static const Params<S>& narrow(const Params<S>& P, const V*, S) { return P; }
-  template <typename S>
-  static S cullSize(const Params<S>& P) { return size(P); }
-  template <typename S>
-  static bool none(const Params<S>&) { return false; }
   template <typename S>
   static S held(const PreparedGoals<S>&) { return S(-1); }
   template <typename V, typename S>
