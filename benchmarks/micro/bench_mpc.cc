@@ -2,6 +2,9 @@
 // and on two threads (wall time); the kinematics of one rollout step; each cost term on its own.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+
+#include "benchmarks/harness/yardstick_scene.h"
 #include "benchmarks/micro/yardstick.h"
 
 #include "controller/mpc/cost_factory.h"
@@ -32,6 +35,30 @@ struct Problem {
   }
 };
 
+// The unit measured beside the work, 400 yardstick steps (about 10 ms) after every 32 iterations, timing
+// paused: this VM's speed drifts by tens of percent within minutes, and the yardstick measured once in a
+// run moved the ratio with it (11.6 and 23.4 for the same iteration a minute apart).
+class LocalYardstick {
+ public:
+  void between(benchmark::State& state) {
+    if (++iterations_ % 32 != 0) return;
+    state.PauseTiming();
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < 400; ++i) scene_.step();
+    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    steps_ += 400;
+    state.ResumeTiming();
+  }
+  void report(benchmark::State& state) const {
+    if (steps_ > 0) state.counters["yardstick_s"] = seconds_ / static_cast<double>(steps_);
+  }
+
+ private:
+  YardstickScene scene_;
+  long iterations_ = 0, steps_ = 0;
+  double seconds_ = 0;
+};
+
 // range(0): threads (the particle blocks split between them; results do not depend on it).
 void BM_MppiIteration(benchmark::State& state) {
   Problem p;
@@ -39,10 +66,13 @@ void BM_MppiIteration(benchmark::State& state) {
   config.threads = static_cast<int>(state.range(0));
   Mppi mppi(p.chain, p.collision, config);
   const Vec7 q = pandaHome(), dq = Vec7::Zero();
+  LocalYardstick unit;
   for (auto _ : state) {
     mppi.iterate(q, dq, p.goals);
     benchmark::DoNotOptimize(mppi.firstAction());
+    unit.between(state);
   }
+  unit.report(state);
   // Per rollout state: the inverse rate of particle-steps, in seconds (shown with the time unit's prefix).
   const double states = static_cast<double>(mppi.config().particles) * mppi.horizon();
   state.counters["s_per_particle_step"] = benchmark::Counter(states * static_cast<double>(state.iterations()),
@@ -59,11 +89,14 @@ void BM_MppiIterationWithProposal(benchmark::State& state) {
   Mppi mppi(p.chain, p.collision, config);
   const auto proposer = lineProposer(p.chain, config.dt);
   const Vec7 q = pandaHome(), dq = Vec7::Zero();
+  LocalYardstick unit;
   for (auto _ : state) {
     mppi.propose(proposer(q, dq, p.goals));
     mppi.iterate(q, dq, p.goals);
     benchmark::DoNotOptimize(mppi.firstAction());
+    unit.between(state);
   }
+  unit.report(state);
 }
 BENCHMARK(BM_MppiIterationWithProposal)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
@@ -79,10 +112,13 @@ void BM_MppiIterationMovingPlan(benchmark::State& state) {
     mppi.propose(proposer(q, dq, p.goals));
     mppi.iterate(q, dq, p.goals);
   }
+  LocalYardstick unit;
   for (auto _ : state) {
     mppi.iterate(q, dq, p.goals);
     benchmark::DoNotOptimize(mppi.firstAction());
+    unit.between(state);
   }
+  unit.report(state);
 }
 BENCHMARK(BM_MppiIterationMovingPlan)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
