@@ -4,9 +4,9 @@
 #   location  (3 objects x 3 places x 3 holding ways)    -> results/location/
 #   rotation  (45 degrees about the standing axis)       -> results/rotation/
 #   household (the user study's ten objects)             -> results/household/
-# Perception from the simulated camera (vision). About 6 minutes on 2 cores once built (5.7, 5.6 and 7.1
-# measured on an AMD Zen 5, 665-695 episodes; each suite prints its estimate for the machine when it starts). Each folder gets summary.md, summary.csv, configurations.csv and
-# one JSON per episode; rerun to resume. Extra arguments go to every `handover bench` (e.g. --jobs 4).
+# Perception from the simulated camera (vision). About 6 minutes on 2 cores once built (5.6-5.9 on quiet
+# runs of an AMD Zen 5, 660-695 episodes, 7.1 on a loaded one; each suite prints its estimate for the machine when it starts). Each folder gets summary.md, summary.csv,
+# comparison.csv (each method against yang2021), configurations.csv and one JSON per episode; rerun to resume. Extra arguments go to every `handover bench` (e.g. --jobs 4).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/scripts/setup.sh"

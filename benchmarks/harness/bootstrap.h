@@ -1,7 +1,7 @@
 #pragma once
 // 95% confidence intervals for a suite's figures by a percentile bootstrap over configurations: a
 // configuration's episodes share a scenario and are run until a number of successes, so they are not
-// independent draws; configurations are (one scenario each). Each resample draws as many configurations
+// independent draws; configurations are independent (one scenario each). Each resample draws as many configurations
 // as there are, with replacement, and pools their episodes. Seeded: the same results give the same
 // intervals.
 #include <cmath>

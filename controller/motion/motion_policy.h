@@ -1,6 +1,7 @@
 #pragma once
 // Turns the task's MotionRequest into a joint-velocity command each robot period. The methods differ
-// here: the MPC (mpc_policy.h) or the reactive baseline of Yang et al. 2021 (reactive_policy.h).
+// here: the MPC (mpc_policy.h), RMPflow, the baseline as Yang et al. 2021 built it (rmpflow_policy.h),
+// or the task-space attractor (reactive_policy.h).
 #include <optional>
 
 #include "controller/mpc/mpc_goals.h"

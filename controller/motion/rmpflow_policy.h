@@ -23,7 +23,7 @@
 namespace handover {
 
 struct RmpflowConfig {
-  double max_speed = 0.29;          // m/s, TCP (as the reactive baseline's: the MPC's median p95)
+  double max_speed = 0.29;          // m/s, TCP (as the attractor's: the MPC's median p95)
   double max_angular_speed = 1.0;   // rad/s
   double k_position = 2.0;          // 1/s near the goal (the soft normalisation's slope)
   double k_damping = 10.0;          // 1/s toward the desired task velocity

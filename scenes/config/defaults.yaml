@@ -140,8 +140,8 @@ proposal:
   acceleration_fraction: 0.5       # of the joints' acceleration limits
 
 # The MPC's detours: pose goals that IK from the arm's configuration does not reach inside the joint limits
-# (clear of the hand sphere and the table) become a joint goal, the nearest clear IK solution from seeded
-# starts, until the arm is within arrive_rad of it.
+# (clear of the table) become a joint goal, the nearest clear IK solution from seeded starts (those clear
+# of the hand and out of the camera's view of it first), until the arm is within arrive_rad of it.
 branch_guide:
   enabled: true
   check_period_s: 0.2              # s between checks
@@ -201,7 +201,7 @@ reactive:
   max_speed: 0.29                  # m/s, TCP: the MPC's median p95 TCP speed on the location suite
   max_angular_speed: 1             # rad/s
   line_speed: 0.12                 # m/s
-  repulsion_distance: 0.12         # m from the hand sphere's surface
+  repulsion_distance: 0.12         # m from the hand's surface (its nearest part)
   repulsion_gain: 1                # times max_speed at contact
   table_clearance: 0.06            # m, TCP above the table top
   damping: 0.05                    # damped least squares lambda
@@ -222,7 +222,7 @@ rmpflow:
   goal_metric_near: 10             # ... and at it
   goal_metric_radius: 0.1          # m between them
   rotation_metric: 0.3             # orientation against position, (m/rad)^2
-  hand_radius: 0.1                 # m beyond the hand sphere where the link spheres' avoidance acts
+  hand_radius: 0.1                 # m beyond the hand (its nearest part) where the link spheres' avoidance acts
   table_radius: 0.05               # m above the table top, the same for the table
   repulsion: 4                     # m/s^2 at half the radius
   repulsion_damping: 20            # 1/s on approach
