@@ -43,10 +43,7 @@ inline HandDistance handDistance(const HandObstacle& h, const Eigen::Vector3d& p
   HandDistance best = from(h.centre, h.radius);
   for (int i = 0; i < h.num_capsules; ++i) {
     const CapsuleObstacle& c = h.capsules[i];
-    const Eigen::Vector3d ab = c.b - c.a;
-    const double len2 = ab.squaredNorm();
-    const double t = len2 > 0 ? std::clamp((p - c.a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    const HandDistance d = from(c.a + t * ab, c.radius);
+    const HandDistance d = from(geometry::closestOnSegment(c.a, c.b, p), c.radius);
     if (d.distance < best.distance) best = d;
   }
   return best;

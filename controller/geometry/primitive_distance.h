@@ -76,12 +76,17 @@ inline double boxDistance(const Pose& T, const Eigen::Vector3d& h, const Eigen::
   return boxDistance(p.data(), centre, h.data());
 }
 
-// Segment a-b with radius r (a capsule).
-inline double capsuleDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r, const Eigen::Vector3d& p) {
+// The point of segment a-b nearest to p.
+inline Eigen::Vector3d closestOnSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& p) {
   const Eigen::Vector3d ab = b - a;
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm() - r;
+  return a + t * ab;
+}
+
+// Segment a-b with radius r (a capsule).
+inline double capsuleDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r, const Eigen::Vector3d& p) {
+  return (p - closestOnSegment(a, b, p)).norm() - r;
 }
 
 // Cylinder along its frame's z: radius r, half length h.

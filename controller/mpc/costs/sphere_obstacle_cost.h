@@ -128,8 +128,8 @@ struct TableShape : OnePart<TableShape> {
 };
 
 // The hand: the palm sphere and the capsules over the fingers, the thumb and the forearm (HandObstacle).
-// Culling tests the nearest part's core against the largest radius; the cost is the exact distance to the
-// nearest part's surface.
+// Culling tests each link against a sphere holding the whole hand, then (narrow) only the parts the link
+// reaches; the cost is the exact distance to the nearest part's surface.
 struct HandShape {
   template <typename S>
   struct Params {
