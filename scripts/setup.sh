@@ -26,6 +26,8 @@ packages=(
   libosmesa6-dev libopencv-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # scripts/report.py: the figures
+  python3-matplotlib
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -67,3 +67,13 @@ add_test(NAME bench_smoke_suite
 set_tests_properties(bench_smoke_clean PROPERTIES FIXTURES_SETUP smoke_dir)
 set_tests_properties(bench_smoke_suite PROPERTIES FIXTURES_REQUIRED smoke_dir TIMEOUT 900
                      PASS_REGULAR_EXPRESSION "smoke: 10 episodes run, 0 reused")
+
+# The report (scripts/report.py): on a fixture with known numbers, and on the smoke suite's real episodes.
+# Debian's interpreter, where python3-matplotlib is installed (scripts/setup.sh), not a user's pyenv.
+find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME report_fixture COMMAND ${DEBIAN_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/report/test_report.py)
+add_test(NAME report_smoke_suite COMMAND ${DEBIAN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/report.py
+         ${CMAKE_BINARY_DIR}/smoke_suite --out ${CMAKE_BINARY_DIR}/smoke_report)
+set_tests_properties(bench_smoke_suite PROPERTIES FIXTURES_SETUP smoke_results)
+set_tests_properties(report_smoke_suite PROPERTIES FIXTURES_REQUIRED "smoke_dir;smoke_results"
+                     PASS_REGULAR_EXPRESSION "report.md, .*systematic_evaluation_vision.png")

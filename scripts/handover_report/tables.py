@@ -1,0 +1,139 @@
+"""report.md: every table of the report, the paper's numbers beside ours."""
+import collections
+import math
+
+import numpy as np
+
+from . import bootstrap, grouping, paper
+
+
+def pct(x):
+    return "-" if not math.isfinite(x) else f"{100 * x:.1f}%"
+
+
+def sec(x):
+    return "-" if not math.isfinite(x) else f"{x:.2f}"
+
+
+def ci(lo_hi, scale=1.0, digits=1):
+    lo, hi = lo_hi
+    if not (math.isfinite(lo) and math.isfinite(hi)):
+        return ""
+    return f" [{scale * lo:.{digits}f}, {scale * hi:.{digits}f}]"
+
+
+def mean_std(values):
+    v = [x for x in values if math.isfinite(x)]
+    if not v:
+        return "-"
+    return f"{np.mean(v):.2f} +- {np.std(v, ddof=1) if len(v) > 1 else 0.0:.2f}"
+
+
+def _episodes(by_scenario):
+    return [e for s in sorted(by_scenario) for e in by_scenario[s]]
+
+
+def method_table(suite, by_method):
+    lines = ["| method | configurations | success | approach time (s) | total time (s) | jerk median (m/s^3) | human contacts | failures | paper: success, approach, total |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for m in grouping.methods_in(by_method):
+        groups = grouping.configurations(by_method[m])
+        eps = _episodes(by_method[m])
+        rate, _, _ = bootstrap.figures(groups)
+        rate_ci, app_ci, tot_ci = bootstrap.intervals(groups)
+        ok = [e for e in eps if e.success]
+        fails = collections.Counter(e.failure for e in eps if not e.success)
+        failures = " ".join(f"{k}:{v}" for k, v in sorted(fails.items())) or "-"
+        p = paper.LOCATION.get(m) if suite == "location" else None
+        paper_cell = f"{pct(p['success'])}, {p['approach']:.1f}, {p['total']:.1f}" if p else ""
+        jerk = np.median([e.jerk_median for e in eps]) if eps else math.nan
+        lines.append(
+            f"| {m} | {len(groups)} | {pct(rate)} ({len(ok)}/{len(eps)}){ci(rate_ci, 100)} | "
+            f"{mean_std([e.approach_s for e in ok])}{ci(app_ci, digits=2)} | {mean_std([e.total_s for e in ok])}{ci(tot_ci, digits=2)} | "
+            f"{jerk:.3f} | {sum(e.human_contacts > 0 for e in eps)} | {failures} | {paper_cell} |")
+    return lines
+
+
+def comparisons(suite, by_method):
+    """Each method minus yang2021, and the pairs of the paper's claims."""
+    methods = grouping.methods_in(by_method)
+    pairs = [(m, grouping.BASELINE) for m in methods if m != grouping.BASELINE and grouping.BASELINE in methods]
+    for s, a, b, _, _ in paper.CLAIMS:
+        if s == suite and a in methods and b in methods and (a, b) not in pairs:
+            pairs.append((a, b))
+    return pairs
+
+
+def difference_table(suite, by_method):
+    pairs = comparisons(suite, by_method)
+    if not pairs:
+        return []
+    claims = {(a, b, f): v for s, a, b, f, v in paper.CLAIMS if s == suite}
+    lines = ["| difference | configurations | success (points) | approach time (s) | total time (s) | paper |",
+             "|---|---|---|---|---|---|"]
+    for a, b in pairs:
+        shared = grouping.shared_scenarios(by_method[a], by_method[b])
+        point, cis = bootstrap.difference(grouping.configurations(by_method[a], shared),
+                                          grouping.configurations(by_method[b], shared))
+        said = []
+        for f, unit in (("success", "points"), ("approach", "s"), ("total", "s")):
+            if (a, b, f) in claims:
+                v = claims[(a, b, f)]
+                said.append(f"{f} {100 * v:+.1f} {unit}" if f == "success" else f"{f} {v:+.1f} {unit}")
+        lines.append(f"| {a} - {b} | {len(shared)} | {100 * point[0]:+.1f}{ci(cis[0], 100)} | {point[1]:+.2f}{ci(cis[1], digits=2)} | "
+                     f"{point[2]:+.2f}{ci(cis[2], digits=2)} | {'; '.join(said)} |")
+    return lines
+
+
+def household_tables(by_method):
+    """Table I: approach time and success per object, the paper's two rows beside every method's."""
+    methods = grouping.methods_in(by_method)
+    objects = sorted({s.split("_", 1)[1] for m in methods for s in by_method[m]},
+                     key=lambda o: (paper.HOUSEHOLD_OBJECTS.index(o) if o in paper.HOUSEHOLD_OBJECTS else 99, o))
+    head = "| object | " + " | ".join(f"paper {paper.PAPER_NAMES[m]} ({m})" for m in paper.TABLE_I) + " | " + " | ".join(methods) + " |"
+    rule = "|---" * (1 + len(paper.TABLE_I) + len(methods)) + "|"
+    app, suc = [head, rule], [head, rule]
+    for o in objects + ["average"]:
+        row_a, row_s = [o], [o]
+        for m, t in paper.TABLE_I.items():
+            if o == "average":
+                row_a.append("%.1f +- %.1f" % t["approach_average"])
+                row_s.append(pct(t["success_average"]))
+            elif o in paper.HOUSEHOLD_OBJECTS:
+                i = paper.HOUSEHOLD_OBJECTS.index(o)
+                row_a.append("%.1f +- %.1f" % t["approach"][i])
+                row_s.append(pct(t["success"][i]))
+            else:
+                row_a.append("")
+                row_s.append("")
+        for m in methods:
+            if o == "average":
+                eps = _episodes(by_method[m])
+            else:
+                eps = by_method[m].get("household_" + o, [])
+            ok = [e for e in eps if e.success]
+            row_a.append(mean_std([e.approach_s for e in ok]))
+            row_s.append(f"{pct(len(ok) / len(eps)) if eps else '-'} ({len(ok)}/{len(eps)})")
+        app.append("| " + " | ".join(row_a) + " |")
+        suc.append("| " + " | ".join(row_s) + " |")
+    return app, suc
+
+
+def motion_table(by_suite):
+    """Per method, over the location and rotation episodes: quartiles of the per-episode medians."""
+    per_method = collections.defaultdict(list)
+    for s in ("location", "rotation"):
+        for m, by_scenario in by_suite.get(s, {}).items():
+            per_method[m].extend(_episodes(by_scenario))
+    if not per_method:
+        return []
+    lines = ["| method | episodes | TCP speed (m/s) | TCP acceleration (m/s^2) | TCP jerk (m/s^3) |", "|---|---|---|---|---|"]
+
+    def q(v):
+        a = np.percentile(v, [25, 50, 75])
+        return f"{a[1]:.3f} ({a[0]:.3f}-{a[2]:.3f})"
+
+    for m in grouping.methods_in(per_method):
+        eps = per_method[m]
+        lines.append(f"| {m} | {len(eps)} | {q([e.speed_median for e in eps])} | {q([e.acc_median for e in eps])} | {q([e.jerk_median for e in eps])} |")
+    return lines

@@ -1,0 +1,92 @@
+#!/usr/bin/env python3
+"""The report of a results folder: the paper's figures and tables from the per-episode JSON files.
+
+    scripts/report.py RESULTS_DIR [--out DIR]
+
+Reads every */episodes/SCENARIO/METHOD/seed_N.json below RESULTS_DIR (the main job's results/, or a tree of
+several runs: each episode is grouped by its perception and its scenario's suite) and writes DIR (default
+RESULTS_DIR/report/): report.md (per suite and perception: every method's success rate and times with 95%
+bootstrap intervals over configurations, the paper's numbers beside; each method minus yang2021 and the
+paper's claimed differences, paired; Table I; motion statistics), systematic_evaluation_P.png,
+motion_statistics_P.png and household_P.png for each perception P. Exits 2 naming the file and the key on
+a malformed episode. Needs Debian's python3-matplotlib (scripts/setup.sh installs it).
+"""
+import argparse
+import os
+import pathlib
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from handover_report import figures, grouping, tables  # noqa: E402
+from handover_report.episodes import ReportError, read_tree  # noqa: E402
+
+
+def write_atomic(path, text):
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def report(root, out):
+    episodes = read_tree(root)
+    out.mkdir(parents=True, exist_ok=True)
+    tree = grouping.group(episodes)
+    versions = sorted({e.version for e in episodes if e.version})
+    md = [f"# Report of {root}", "",
+          f"{len(episodes)} episodes; program {', '.join(versions) or 'unknown'}. Written by `scripts/report.py {root}`.",
+          "Intervals: 95%, percentile bootstrap over configurations (2000 resamples, seed 1); differences paired "
+          "(each resample draws the same configurations for both methods). An interval holding 0 does not tell "
+          "the two apart. Paper: the numbers its text and Table I state (its figures' bars are not read off).", ""]
+    written = []
+    for perception in sorted(tree):
+        by_suite = tree[perception]
+        md += [f"## {perception} perception", ""]
+        for suite in grouping.suites_in(by_suite):
+            md += [f"### {suite}", ""] + tables.method_table(suite, by_suite[suite]) + [""]
+            diff = tables.difference_table(suite, by_suite[suite])
+            if diff:
+                md += diff + [""]
+            if suite == "rotation":
+                md += ["The paper states, without numbers: " + "; ".join(tables.paper.ROTATION_CLAIMS) + ".", ""]
+        if "household" in by_suite:
+            app, suc = tables.household_tables(by_suite["household"])
+            md += ["### Table I: household objects, approach time (s, mean +- std of the successful episodes)", ""] + app + [""]
+            md += ["### Table I: household objects, success rate", ""] + suc + [""]
+            name = f"household_{perception}.png"
+            if figures.household(by_suite["household"], perception, out / name):
+                written.append(name)
+                md += [f"![household]({name})", ""]
+        motion = tables.motion_table(by_suite)
+        if motion:
+            md += ["### Motion statistics (location and rotation episodes): median (quartiles) of the per-episode medians", ""]
+            md += motion + ["", "The paper states, without numbers: " + "; ".join(tables.paper.MOTION_CLAIMS) + ".", ""]
+            name = f"motion_statistics_{perception}.png"
+            if figures.motion(by_suite, perception, out / name):
+                written.append(name)
+                md += [f"![motion statistics]({name})", ""]
+        name = f"systematic_evaluation_{perception}.png"
+        figures.systematic(by_suite, perception, out / name)
+        written.append(name)
+        md += [f"![systematic evaluation]({name})", ""]
+    write_atomic(out / "report.md", "\n".join(md))
+    return ["report.md"] + written
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("results", help="results folder (the main job's results/)")
+    parser.add_argument("--out", help="report folder (default RESULTS/report)")
+    args = parser.parse_args()
+    root = pathlib.Path(args.results)
+    out = pathlib.Path(args.out) if args.out else root / "report"
+    try:
+        files = report(root, out)
+    except ReportError as e:
+        print(f"report.py: {e}", file=sys.stderr)
+        return 2
+    print(f"report.py: {out}/ " + ", ".join(files))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

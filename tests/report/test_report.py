@@ -1,0 +1,130 @@
+#!/usr/bin/env python3
+"""scripts/report.py on a fixture of episode files with known numbers."""
+import json
+import math
+import pathlib
+import subprocess
+import sys
+import tempfile
+import unittest
+
+SCRIPTS = pathlib.Path(__file__).resolve().parents[2] / "scripts"
+sys.path.insert(0, str(SCRIPTS))
+from handover_report import bootstrap  # noqa: E402
+from handover_report.episodes import Episode  # noqa: E402
+
+
+def episode(scenario, method, seed, success, approach=None, perception="oracle", jerk=0.5):
+    return {
+        "scenario": scenario, "method": method, "seed": seed, "perception": perception, "success": success,
+        "failure": None if success else "timeout", "approach_time_s": approach if success else -1.0,
+        "total_time_s": approach + 1.5 if success else -1.0, "tcp_speed": {"median": 0.1}, "tcp_acc": {"median": 0.2},
+        "tcp_jerk": {"median": jerk}, "robot_human_contacts": [], "version": "fixture",
+    }
+
+
+def write(root, data):
+    path = pathlib.Path(root) / "episodes" / data["scenario"] / data["method"] / f"seed_{data['seed']}.json"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(data))
+    return path
+
+
+def fixture(root):
+    """location: mpc succeeds 5 of 6 (approach 4 s), yang2021 3 of 6 (approach 6 s); household: one object."""
+    loc = pathlib.Path(root) / "location"
+    for i, scenario in enumerate(["location_banana_left_end", "location_banana_right_end"]):
+        for seed in (1, 2, 3):
+            write(loc, episode(scenario, "mpc", seed, not (i == 1 and seed == 3), 4.0))
+            write(loc, episode(scenario, "yang2021", seed, i == 0, 6.0, jerk=1.0))
+    house = pathlib.Path(root) / "household"
+    for seed in (1, 2):
+        write(house, episode("household_mug", "mpc-r", seed, seed == 1, 3.0))
+        write(house, episode("household_mug", "yang2021", seed, True, 5.0 + seed))
+
+
+def run_report(root, out):
+    return subprocess.run([sys.executable, str(SCRIPTS / "report.py"), str(root), "--out", str(out)],
+                          capture_output=True, text=True)
+
+
+def ep(success, approach=float("nan")):
+    return Episode(path="", suite="location", scenario="s", method="m", perception="oracle", seed=1, success=success,
+                   failure="", approach_s=approach, total_s=approach, speed_median=0, acc_median=0, jerk_median=0,
+                   human_contacts=0, version="")
+
+
+class Bootstrap(unittest.TestCase):
+    def test_two_configurations_one_all_success_one_none_span_zero_to_one(self):
+        groups = [[ep(True, 1.0)] * 3, [ep(False)] * 3]
+        (lo, hi), _, _ = bootstrap.intervals(groups)
+        self.assertEqual((lo, hi), (0.0, 1.0))
+        self.assertEqual(bootstrap.figures(groups)[0], 0.5)
+
+    def test_a_method_against_itself_differs_by_exactly_zero(self):
+        groups = [[ep(True, 2.0), ep(False)], [ep(True, 3.0)]]
+        point, cis = bootstrap.difference(groups, groups)
+        self.assertEqual(point, [0.0, 0.0, 0.0])
+        self.assertEqual(cis, [(0.0, 0.0)] * 3)
+
+    def test_identical_configurations_give_a_point_interval(self):
+        groups = [[ep(True, 2.0), ep(False)]] * 4
+        rate, approach, _ = bootstrap.intervals(groups)
+        self.assertEqual(rate, (0.5, 0.5))
+        self.assertEqual(approach, (2.0, 2.0))
+
+    def test_seeded(self):
+        groups = [[ep(True, 1.0 + i), ep(i % 2 == 0, 2.0)] for i in range(7)]
+        self.assertEqual(bootstrap.intervals(groups, seed=3), bootstrap.intervals(groups, seed=3))
+        self.assertTrue(all(math.isfinite(x) for pair in bootstrap.intervals(groups) for x in pair))
+
+
+class Report(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.root = pathlib.Path(self.tmp.name) / "results"
+        self.out = pathlib.Path(self.tmp.name) / "report"
+        fixture(self.root)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_writes_the_figures_and_the_fixtures_numbers(self):
+        r = run_report(self.root, self.out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        for name in ("systematic_evaluation_oracle.png", "motion_statistics_oracle.png", "household_oracle.png"):
+            data = (self.out / name).read_bytes()
+            self.assertTrue(data.startswith(b"\x89PNG"), name)
+            self.assertGreater(len(data), 10000, name)
+        md = (self.out / "report.md").read_text()
+        self.assertIn("| mpc | 2 | 83.3% (5/6)", md)
+        self.assertIn("| yang2021 | 2 | 50.0% (3/6)", md)
+        self.assertIn("4.00 +- 0.00 [4.00, 4.00]", md)  # every success approached in 4 s
+        self.assertIn("88.3%, 7.1, 7.9", md)  # the paper's location row for mpc
+        # mpc - yang2021: +33.3 points, -2 s; the paper's claimed difference beside it.
+        self.assertRegex(md, r"\| mpc - yang2021 \| 2 \| \+33\.3 \[[-0-9.]+, [-0-9.]+\] \| -2\.00 \[-2\.00, -2\.00\]")
+        self.assertIn("approach -4.4 s", md)
+        # Table I: the mug, paper rows and ours.
+        self.assertRegex(md, r"\| mug \| 14\.0 \+- 6\.3 \| 5\.3 \+- 1\.3 \| 3\.00 \+- 0\.00 \| 6\.50 \+- 0\.71 \|")
+        self.assertRegex(md, r"\| mug \| 100\.0% \| 66\.7% \| 50\.0% \(1/2\) \| 100\.0% \(2/2\) \|")
+
+    def test_a_malformed_episode_exits_2_naming_the_file_and_the_key(self):
+        bad = episode("location_banana_left_end", "mpc", 9, True, 4.0)
+        del bad["tcp_jerk"]
+        path = write(self.root / "location", bad)
+        r = run_report(self.root, self.out)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn(str(path), r.stderr)
+        self.assertIn("tcp_jerk/median", r.stderr)
+        self.assertFalse((self.out / "report.md").exists())
+
+    def test_a_folder_without_episodes_exits_2(self):
+        empty = pathlib.Path(self.tmp.name) / "empty"
+        empty.mkdir()
+        r = run_report(empty, self.out)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("no episodes", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
