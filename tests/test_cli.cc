@@ -139,6 +139,7 @@ TEST(Cli, EverySubcommandAnswersHelpWithItsOptions) {
       {"perceive", {"--scenario", "--out", "--at", "--width", "--height", "--config", "--execute"}},
       {"reach", {"--target", "--record", "--timeout", "=10", "--config"}},
       {"feasibility", {"--scenario", "--config"}},
+      {"sweep", {"--spec", "--out", "--jobs", "--shard", "--merge", "--quiet"}},
       {"fk", {"--q"}},
       {"config", {"--config"}}};
   for (const auto& [command, options] : expected) {
@@ -153,7 +154,7 @@ TEST(Cli, EverySubcommandAnswersHelpWithItsOptions) {
   EXPECT_NE(top.out.find("Exit codes: 0 success, 1 the handover failed"), std::string::npos) << top.out;
   const Result unknown = run("simulate --scenario x");
   EXPECT_EQ(unknown.code, 2);
-  EXPECT_NE(unknown.out.find("unknown command 'simulate' (known: run, bench, render, perceive, reach, feasibility, fk, config"), std::string::npos)
+  EXPECT_NE(unknown.out.find("unknown command 'simulate' (known: run, bench, sweep, render, perceive, reach, feasibility, fk, config"), std::string::npos)
       << unknown.out;
 }
 

@@ -72,7 +72,8 @@ const std::vector<RequiredKey>& episodeRequiredKeys() {
       {"/total_time_s", JsonType::number_or_null}, {"/tcp_speed/median", JsonType::number_or_null},
       {"/tcp_jerk/median", JsonType::number_or_null}, {"/min_hand_distance_m", JsonType::number_or_null},
       {"/occluded_fraction", JsonType::number_or_null}, {"/sim_time_s", JsonType::number},
-      {"/version", JsonType::string},           {"/robot_human_contacts", JsonType::array}};
+      {"/version", JsonType::string},           {"/robot_human_contacts", JsonType::array},
+      {"/grasp_attempts", JsonType::integer},   {"/tcp_acc/median", JsonType::number_or_null}};
   return keys;
 }
 

@@ -126,5 +126,43 @@ class Report(unittest.TestCase):
         self.assertIn("no episodes", r.stderr)
 
 
+SWEEP_HEAD = ("point,config_fingerprint,mppi.particles,scenario,method,seed,success,failure,approach_time_s,total_time_s,"
+              "grasp_attempts,tcp_speed_median,tcp_acc_median,tcp_jerk_median,min_hand_distance_m,occluded_fraction,"
+              "human_contacts,sim_time_s\n")
+
+
+class SweepReport(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = pathlib.Path(self.tmp.name)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def run_it(self):
+        return subprocess.run([sys.executable, str(SCRIPTS / "sweep_report.py"), str(self.dir)], capture_output=True, text=True)
+
+    def test_a_row_per_point_and_method_and_a_plot_per_key(self):
+        rows = [SWEEP_HEAD]
+        for point, particles, ok in ((0, 200, (1, 1, 0, 0)), (1, 500, (1, 1, 1, 1))):
+            for i, success in enumerate(ok):
+                scenario, seed = ("location_a", "location_b")[i // 2], 1 + i % 2
+                times = f"{3 + point},{5 + point}" if success else ","
+                rows.append(f"{point},ff{point},{particles},{scenario},mpc,{seed},{success},{'' if success else 'timeout'},{times},1,0.1,0.2,0.5,0.05,0,0,9\n")
+        (self.dir / "sweep.csv").write_text("".join(rows))
+        r = self.run_it()
+        self.assertEqual(r.returncode, 0, r.stderr)
+        md = (self.dir / "report" / "sweep.md").read_text()
+        self.assertIn("| 0 | 200 | mpc | 50.0% (2/4) [0.0, 100.0] | 3.00 +- 0.00 [3.00, 3.00] |", md)
+        self.assertIn("| 1 | 500 | mpc | 100.0% (4/4) [100.0, 100.0] | 4.00 +- 0.00 [4.00, 4.00] |", md)
+        self.assertTrue((self.dir / "report" / "sweep_mppi.particles.png").read_bytes().startswith(b"\x89PNG"))
+
+    def test_a_malformed_sweep_csv_exits_2_naming_the_line(self):
+        (self.dir / "sweep.csv").write_text(SWEEP_HEAD + "0,ff,200,location_a,mpc,1,yes,,3,5,1,0.1,0.2,0.5,0.05,0,0,9\n")
+        r = self.run_it()
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("sweep.csv: line 2", r.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()
