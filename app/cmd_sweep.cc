@@ -14,7 +14,7 @@ namespace {
 struct SweepCliOptions {
   std::string spec, out, shard;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  bool merge = false, quiet = false;
+  bool merge = false, dry_run = false, quiet = false;
 };
 }  // namespace
 
@@ -29,6 +29,7 @@ Command addSweep(CLI::App& app) {
   c->add_option("--jobs", o->jobs, "episodes at once")->capture_default_str()->check(CLI::Range(1, 256));
   c->add_option("--shard", o->shard, "run only shard I of N (I/N, 1 <= I <= N): rows k with k % N == I - 1");
   c->add_flag("--merge", o->merge, "run nothing: write OUT/sweep.csv from the episodes the shards wrote (all must be there)");
+  c->add_flag("--dry-run", o->dry_run, "check the spec and count the episodes to run; run and write nothing");
   c->add_flag("--quiet", o->quiet, "no progress line");
   return [o] {
     SweepOptions s;
@@ -38,9 +39,16 @@ Command addSweep(CLI::App& app) {
     s.out = o->out;
     s.jobs = o->jobs;
     s.merge = o->merge;
+    s.dry_run = o->dry_run;
     s.progress = !o->quiet;
-    checkWritableDir(s.out);
+    if (!s.dry_run) checkWritableDir(s.out);
     const SweepReport r = runSweep(spec, s);
+    if (s.dry_run) {
+      std::cout << "sweep: " << spec.points.size() << " grid points, " << r.episodes << " episodes"
+                << (s.shard_count > 1 ? " in shard " + o->shard : std::string()) << ": " << r.episodes - r.reused
+                << " to run, " << r.reused << " done\n";
+      return 0;
+    }
     std::cout << "sweep: " << spec.points.size() << " grid points, " << r.episodes << " episodes"
               << (s.shard_count > 1 ? " in shard " + o->shard : std::string()) << " (" << r.run << " run, " << r.reused
               << " reused); " << r.csv_path << "\n";

@@ -28,6 +28,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # scripts/report.py: the figures
   python3-matplotlib
+  # scripts/slurm/: sweeps on a cluster, and their test on a one-node cluster
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do

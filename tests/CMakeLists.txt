@@ -80,3 +80,7 @@ add_test(NAME report_smoke_suite COMMAND ${DEBIAN_PYTHON3} ${PROJECT_SOURCE_DIR}
 set_tests_properties(bench_smoke_suite PROPERTIES FIXTURES_SETUP smoke_results)
 set_tests_properties(report_smoke_suite PROPERTIES FIXTURES_REQUIRED "smoke_dir;smoke_results"
                      PASS_REGULAR_EXPRESSION "report.md, .*systematic_evaluation_vision.png")
+
+# The Slurm scripts (scripts/slurm/) on a one-node cluster the test starts (Debian's slurm-wlm and munge).
+add_test(NAME slurm_sweep COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/one_node_sweep.sh $<TARGET_FILE:handover>)
+set_tests_properties(slurm_sweep PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "PASS: 3 shards")

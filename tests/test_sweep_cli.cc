@@ -1,6 +1,7 @@
 // `handover sweep`: a sharded sweep merges into the unsharded one; a malformed spec exits 2 naming the key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -52,11 +53,12 @@ class SweepCli : public ::testing::Test {
   fs::path dir_;
 };
 
-// Two grid points x two seeds of the baseline (oracle perception): four short episodes each way.
+// Two grid points x one seed of the baseline (oracle perception): two short episodes each way, so one of
+// three shards is empty.
 const char* kSpec =
     "scenarios: [location_pepper_bottle_center_lying]\n"
     "methods: [yang2021]\n"
-    "seeds: [1, 2]\n"
+    "seeds: [1]\n"
     "perception: oracle\n"
     "grid:\n"
     "  rmpflow.max_speed: [0.2, 0.29]\n";
@@ -65,28 +67,32 @@ TEST_F(SweepCli, ShardsMergeIntoTheUnshardedSweep) {
   const fs::path s = spec(kSpec), whole = dir_ / "whole", sharded = dir_ / "sharded";
   Result r = run("sweep --quiet --jobs 2 --spec " + s.string() + " --out " + whole.string());
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("2 grid points, 4 episodes (4 run, 0 reused)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2 grid points, 2 episodes (2 run, 0 reused)"), std::string::npos) << r.out;
   for (const char* shard : {"1/3", "2/3", "3/3"}) {
     r = run("sweep --quiet --jobs 2 --spec " + s.string() + " --out " + sharded.string() + " --shard " + shard);
     ASSERT_EQ(r.code, 0) << shard << "\n" << r.out;
   }
   EXPECT_NE(read(sharded / "sweep.shard-1-of-3.csv").find(",rmpflow.max_speed,"), std::string::npos);
+  const std::string empty_shard = read(sharded / "sweep.shard-3-of-3.csv");
+  EXPECT_EQ(std::count(empty_shard.begin(), empty_shard.end(), '\n'), 1) << "shard 3 of 3 has no rows, a header only";
   r = run("sweep --quiet --merge --spec " + s.string() + " --out " + sharded.string());
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("(0 run, 4 reused)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(0 run, 2 reused)"), std::string::npos) << r.out;
   const std::string csv = read(whole / "sweep.csv");
+  r = run("sweep --dry-run --spec " + s.string() + " --out " + sharded.string());
+  EXPECT_NE(r.out.find("2 episodes: 0 to run, 2 done"), std::string::npos) << r.out;
   EXPECT_EQ(csv, read(sharded / "sweep.csv"));
-  // A header and one row per grid point x seed, the grid key's value in its column.
+  // A header and one row per grid point, the grid key's value in its column.
   std::istringstream lines(csv);
   std::string line;
   std::vector<std::string> rows;
   while (std::getline(lines, line)) rows.push_back(line);
-  ASSERT_EQ(rows.size(), 5u) << csv;
+  ASSERT_EQ(rows.size(), 3u) << csv;
   EXPECT_EQ(rows[0].rfind("point,config_fingerprint,rmpflow.max_speed,scenario,method,seed,success,", 0), 0u) << rows[0];
   EXPECT_NE(rows[1].find(",0.2,location_pepper_bottle_center_lying,yang2021,1,"), std::string::npos) << rows[1];
-  EXPECT_NE(rows[4].find(",0.29,location_pepper_bottle_center_lying,yang2021,2,"), std::string::npos) << rows[4];
+  EXPECT_NE(rows[2].find(",0.29,location_pepper_bottle_center_lying,yang2021,1,"), std::string::npos) << rows[2];
   // The two points differ in their configuration, so their episodes differ.
-  EXPECT_NE(rows[1].substr(rows[1].find(",yang2021,")), rows[3].substr(rows[3].find(",yang2021,")));
+  EXPECT_NE(rows[1].substr(rows[1].find(",yang2021,")), rows[2].substr(rows[2].find(",yang2021,")));
 }
 
 TEST_F(SweepCli, AMergeWithEpisodesMissingRunsNothingAndSaysSo) {
@@ -94,7 +100,7 @@ TEST_F(SweepCli, AMergeWithEpisodesMissingRunsNothingAndSaysSo) {
   ASSERT_EQ(run("sweep --quiet --spec " + s.string() + " --out " + out.string() + " --shard 1/4").code, 0);
   const Result r = run("sweep --quiet --merge --spec " + s.string() + " --out " + out.string());
   EXPECT_EQ(r.code, 2) << r.out;
-  EXPECT_NE(r.out.find("missing: 3 of the sweep's 4 episodes"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("missing: 1 of the sweep's 2 episodes"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(out / "sweep.csv"));
 }
 

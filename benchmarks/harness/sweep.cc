@@ -119,6 +119,7 @@ SweepReport runSweep(const SweepSpec& spec, const SweepOptions& o) {
     if (results[i]) ++report.reused;
     else todo.push_back(i);
   }
+  if (o.dry_run) return report;
   if (o.merge && !todo.empty())
     throw InputError(o.out, path(tasks[todo.front()]).string(),
                      "missing: " + std::to_string(todo.size()) + " of the sweep's " + std::to_string(tasks.size()) +

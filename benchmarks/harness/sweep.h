@@ -19,13 +19,14 @@ struct SweepOptions {
   int jobs = 1;
   int shard_index = 1, shard_count = 1;  // 1-based
   bool merge = false;
+  bool dry_run = false;  // count what would run; run and write nothing
   bool progress = true;
 };
 
 struct SweepReport {
   int episodes = 0;  // of this shard
   int run = 0, reused = 0;
-  std::string csv_path;
+  std::string csv_path;  // empty for a dry run
 };
 
 // InputError for a folder holding another configuration's episodes, or (merge) a missing episode.
