@@ -4,7 +4,7 @@ target_include_directories(handover_perception PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(handover_perception PUBLIC handover_common)
 
 # Frames to files: PNG images and H.264 video (OpenCV).
-add_library(handover_frame_io io/image_io.cc io/video_writer.cc)
+add_library(handover_frame_io io/image_io.cc io/video_writer.cc io/side_by_side_video.cc)
 target_link_libraries(handover_frame_io PUBLIC handover_perception
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 

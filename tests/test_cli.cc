@@ -1,31 +1,18 @@
 // The `handover` program: JSON output of fk, files written by render, exit code 2 on bad input.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <sys/wait.h>
+
+#include "tests/cli_runner.h"
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(HANDOVER_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using Result = handover::testing::CliResult;
+Result run(const std::string& args) { return handover::testing::runCli(args); }
 
 TEST(Cli, FkPrintsPosesAsJson) {
   const Result r = run("fk --q 0,-0.7853981633974483,0,-2.356194490192345,0,1.5707963267948966,0.7853981633974483");
@@ -139,7 +126,8 @@ TEST(Cli, EverySubcommandAnswersHelpWithItsOptions) {
       {"perceive", {"--scenario", "--out", "--at", "--width", "--height", "--config", "--execute"}},
       {"reach", {"--target", "--record", "--timeout", "=10", "--config"}},
       {"feasibility", {"--scenario", "--config"}},
-      {"sweep", {"--spec", "--out", "--jobs", "--shard", "--merge", "--quiet"}},
+      {"sweep", {"--spec", "--out", "--jobs", "--shard", "--merge", "--dry-run", "--quiet"}},
+      {"video", {"--scenario", "--methods", "--out", "--seed", "--perception", "--config", "--width", "=640", "--height", "--jobs"}},
       {"fk", {"--q"}},
       {"config", {"--config"}}};
   for (const auto& [command, options] : expected) {
@@ -154,7 +142,7 @@ TEST(Cli, EverySubcommandAnswersHelpWithItsOptions) {
   EXPECT_NE(top.out.find("Exit codes: 0 success, 1 the handover failed"), std::string::npos) << top.out;
   const Result unknown = run("simulate --scenario x");
   EXPECT_EQ(unknown.code, 2);
-  EXPECT_NE(unknown.out.find("unknown command 'simulate' (known: run, bench, sweep, render, perceive, reach, feasibility, fk, config"), std::string::npos)
+  EXPECT_NE(unknown.out.find("unknown command 'simulate' (known: run, bench, sweep, video, render, perceive, reach, feasibility, fk, config"), std::string::npos)
       << unknown.out;
 }
 

@@ -101,7 +101,8 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   const std::string scenes = scenesDir();
 
   SceneConfig scene;
-  if (!options.record_path.empty()) scene.extra_mjcf.push_back(viewerCameraMjcf());
+  const bool filmed = !options.record_path.empty() || options.frame_sink;
+  if (filmed) scene.extra_mjcf.push_back(viewerCameraMjcf());
   auto handover = HandoverWorld::create(scenario, scene);
   World& world = handover->world();
   const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenes));
@@ -125,12 +126,13 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
 
   std::unique_ptr<RgbdCamera> camera;
   std::unique_ptr<VideoWriter> video;
-  if (!options.record_path.empty()) {
+  if (filmed) {
     RenderOptions render;
     render.segmentation = false;
     camera = std::make_unique<RgbdCamera>(world, "viewer", options.video_width, options.video_height, render);
-    video = std::make_unique<VideoWriter>(options.record_path, options.video_width, options.video_height, 30.0);
   }
+  if (!options.record_path.empty())
+    video = std::make_unique<VideoWriter>(options.record_path, options.video_width, options.video_height, 30.0);
 
   // Compute time per module call; the sinks are looked up once, not every tick.
   std::map<std::string, std::vector<double>> ms;
@@ -228,7 +230,10 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
         occluded += blocked;
       }
     }
-    if (video && k % frame_every == 0 && camera->capture(frame)) video->write(frame);
+    if (camera && k % frame_every == 0 && camera->capture(frame)) {
+      if (video) video->write(frame);
+      if (options.frame_sink) options.frame_sink(frame, t, taskStateName(task.state()));
+    }
 
     // Outcome.
     const HandoverMonitor& monitor = handover->monitor();

@@ -10,11 +10,13 @@
 // Success: the human released the object to the gripper, and the robot carried it to the place pose and
 // opened there without dropping it. Failures: hand_contact (any robot-human contact), object_drop (it
 // fell before being placed), no_grasp (a hand presented with no usable grasp for no_grasp_s), timeout.
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "benchmarks/harness/episode_config.h"
 #include "benchmarks/harness/stats.h"
+#include "perception/rgbd_frame.h"
 #include "sim/scenario/handover_events.h"
 #include "sim/scenario/scenario.h"
 
@@ -65,8 +67,12 @@ struct EpisodeResult {
   std::string task_log;  // state transitions with times
 };
 
+// A viewer-camera frame at 30 fps of simulated time, with the time (s) and the task's state.
+using FrameSink = std::function<void(const RgbdFrame& frame, double t_s, const char* state)>;
+
 struct EpisodeOptions {
   std::string record_path;  // MP4 from a viewer camera; empty: no video
+  FrameSink frame_sink;     // also handed every frame of the viewer camera (the side-by-side video)
   int video_width = 640, video_height = 360;
   // Vision: also render the renderer's segmentation of every frame and measure the masks against it
   // (a second render pass; for the perception benchmark, not for timing).
