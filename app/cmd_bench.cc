@@ -16,7 +16,7 @@ namespace handover::cli {
 
 namespace {
 struct BenchOptions {
-  std::string suite, out, config, perception;
+  std::string suite, out, config, perception, protocol;
   std::string methods;  // comma-separated; unset: all
   int trials = 0, successes = 0;  // 0: the suite's default
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -41,6 +41,8 @@ Command addBench(CLI::App& app) {
   c->add_option("--config", o->config, "run configuration (YAML)");
   c->add_option("--perception", o->perception, "vision or oracle; default: the configuration's")
       ->check(CLI::IsMember({"vision", "oracle"}));
+  c->add_option("--protocol", o->protocol, "paper (success once placed) or handoversim (HandoverSim's rules: success held near the goal, 13 s timeout); default: the configuration's; handoversim runs --trials 3 --successes 3 unless given, a fixed number of trials")
+      ->check(CLI::IsMember({"paper", "handoversim"}));
   c->add_flag("--quiet", o->quiet, "no progress line");
   return [o, methods] {
     SuiteOptions s;
@@ -56,16 +58,19 @@ Command addBench(CLI::App& app) {
         s.methods.push_back(name);
       }
     }
-    s.max_trials = o->trials ? o->trials : (s.suite == "smoke" ? 1 : 5);
-    s.successes = o->successes ? o->successes : std::min(3, s.max_trials);
+    EpisodeConfig config;
+    if (!o->config.empty()) config = loadEpisodeConfig(o->config);
+    if (!o->perception.empty()) config.perception = o->perception;
+    if (!o->protocol.empty()) config.protocol = o->protocol;
+    // HandoverSim's rate is over every trial: stopping at the third success would bias it upwards.
+    const bool fixed_trials = config.protocol == "handoversim";
+    s.max_trials = o->trials ? o->trials : (s.suite == "smoke" ? 1 : fixed_trials ? 3 : 5);
+    s.successes = o->successes ? o->successes : fixed_trials ? s.max_trials : std::min(3, s.max_trials);
     if (s.successes > s.max_trials)
       throw UsageError("--successes " + std::to_string(s.successes) + ": more than --trials " + std::to_string(s.max_trials));
     s.jobs = o->jobs;
     s.out = o->out;
     s.progress = !o->quiet;
-    EpisodeConfig config;
-    if (!o->config.empty()) config = loadEpisodeConfig(o->config);
-    if (!o->perception.empty()) config.perception = o->perception;
     checkWritableDir(s.out);  // every input checked first; the folder before any episode, not after the first
     if (s.suite == "perception") {
       PerceptionSuiteOptions p;

@@ -13,7 +13,7 @@ namespace handover::cli {
 
 namespace {
 struct RunOptions {
-  std::string scenario, method, out, record, config, perception;
+  std::string scenario, method, out, record, config, perception, protocol;
   int seed = 1;
 };
 }  // namespace
@@ -31,12 +31,15 @@ Command addRun(CLI::App& app) {
   c->add_option("--perception", o->perception, "vision (the rendered camera) or oracle (simulator truth); default: "
                                                "the configuration's")
       ->check(CLI::IsMember({"vision", "oracle"}));
+  c->add_option("--protocol", o->protocol, "paper (success once placed) or handoversim (HandoverSim's rules: success held near the goal, 13 s timeout); default: the configuration's")
+      ->check(CLI::IsMember({"paper", "handoversim"}));
   return [o] {
     const Scenario scenario = loadScenario(o->scenario, scenesDir());
     methodByName(o->method);  // fail before any work
     EpisodeConfig config;
     if (!o->config.empty()) config = loadEpisodeConfig(o->config);
     if (!o->perception.empty()) config.perception = o->perception;
+    if (!o->protocol.empty()) config.protocol = o->protocol;
     EpisodeOptions options;
     // Output folders are checked before the episode is simulated, not after.
     if (!o->record.empty()) {

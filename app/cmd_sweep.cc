@@ -12,7 +12,7 @@ namespace handover::cli {
 
 namespace {
 struct SweepCliOptions {
-  std::string spec, out, shard;
+  std::string spec, out, shard, protocol;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool merge = false, dry_run = false, quiet = false;
 };
@@ -29,13 +29,17 @@ Command addSweep(CLI::App& app) {
   c->add_option("--jobs", o->jobs, "episodes at once")->capture_default_str()->check(CLI::Range(1, 256));
   c->add_option("--shard", o->shard, "run only shard I of N (I/N, 1 <= I <= N): rows k with k % N == I - 1");
   c->add_flag("--merge", o->merge, "run nothing: write OUT/sweep.csv from the episodes the shards wrote (all must be there)");
+  c->add_option("--protocol", o->protocol, "paper or handoversim for every grid point (or grid it: episode.protocol: [paper, handoversim]); default: the spec's configuration's")
+      ->check(CLI::IsMember({"paper", "handoversim"}));
   c->add_flag("--dry-run", o->dry_run, "check the spec and count the episodes to run; run and write nothing");
   c->add_flag("--quiet", o->quiet, "no progress line");
   return [o] {
     SweepOptions s;
     if (!o->shard.empty()) parseShard(o->shard, s.shard_index, s.shard_count);
     if (o->merge && s.shard_count > 1) throw UsageError("--merge with --shard: a merge covers the whole sweep");
-    const SweepSpec spec = loadSweepSpec(o->spec);
+    SweepSpec spec = loadSweepSpec(o->spec);
+    if (!o->protocol.empty())
+      for (GridPoint& p : spec.points) p.config.protocol = o->protocol;
     s.out = o->out;
     s.jobs = o->jobs;
     s.merge = o->merge;

@@ -7,8 +7,9 @@ Reads every */episodes/SCENARIO/METHOD/seed_N.json below RESULTS_DIR (the main j
 several runs: each episode is grouped by its perception and its scenario's suite) and writes DIR (default
 RESULTS_DIR/report/): report.md (per suite and perception: every method's success rate and times with 95%
 bootstrap intervals over configurations, the paper's numbers beside; each method minus yang2021 and the
-paper's claimed differences, paired; Table I; motion statistics), systematic_evaluation_P.png,
-motion_statistics_P.png and household_P.png for each perception P. Exits 2 naming the file and the key on
+paper's claimed differences, paired; Table I; motion statistics; under HandoverSim's protocol its own
+figures beside its published row), systematic_evaluation_P.png, motion_statistics_P.png and household_P.png
+for each perception P (P_handoversim for episodes run with --protocol handoversim). Exits 2 naming the file and the key on
 a malformed episode. Needs Debian's python3-matplotlib (scripts/setup.sh installs it).
 """
 import argparse
@@ -38,11 +39,19 @@ def report(root, out):
           "(each resample draws the same configurations for both methods). An interval holding 0 does not tell "
           "the two apart. Paper: the numbers its text and Table I state (its figures' bars are not read off).", ""]
     written = []
-    for perception in sorted(tree):
-        by_suite = tree[perception]
-        md += [f"## {perception} perception", ""]
+    for protocol, perception in sorted(tree, key=lambda k: (k[0] != "paper", k)):
+        by_suite = tree[(protocol, perception)]
+        tag = perception if protocol == "paper" else f"{perception}_{protocol}"
+        label = f"{perception} perception" + ("" if protocol == "paper" else f", {protocol} protocol")
+        md += [f"## {perception} perception, {protocol} protocol", ""]
+        if protocol == "handoversim":
+            md += ["HandoverSim's rules (`--protocol handoversim`): success once the released object is held by both "
+                   "fingers within 0.15 m of the goal for 0.1 s; hand contact, object drop, timeout at 13 s from the "
+                   "episode's start. Execution: simulated time to success; planning: the robot's wall-clock compute.", ""]
         for suite in grouping.suites_in(by_suite):
             md += [f"### {suite}", ""] + tables.method_table(suite, by_suite[suite]) + [""]
+            if protocol == "handoversim":
+                md += [f"HandoverSim's figures ({suite}):", ""] + tables.handoversim_table(by_suite[suite]) + [""]
             diff = tables.difference_table(suite, by_suite[suite])
             if diff:
                 md += diff + [""]
@@ -52,20 +61,20 @@ def report(root, out):
             app, suc = tables.household_tables(by_suite["household"])
             md += ["### Table I: household objects, approach time (s, mean +- std of the successful episodes)", ""] + app + [""]
             md += ["### Table I: household objects, success rate", ""] + suc + [""]
-            name = f"household_{perception}.png"
-            if figures.household(by_suite["household"], perception, out / name):
+            name = f"household_{tag}.png"
+            if figures.household(by_suite["household"], label, out / name):
                 written.append(name)
                 md += [f"![household]({name})", ""]
         motion = tables.motion_table(by_suite)
         if motion:
             md += ["### Motion statistics (location and rotation episodes): median (quartiles) of the per-episode medians", ""]
             md += motion + ["", "The paper states, without numbers: " + "; ".join(tables.paper.MOTION_CLAIMS) + ".", ""]
-            name = f"motion_statistics_{perception}.png"
-            if figures.motion(by_suite, perception, out / name):
+            name = f"motion_statistics_{tag}.png"
+            if figures.motion(by_suite, label, out / name):
                 written.append(name)
                 md += [f"![motion statistics]({name})", ""]
-        name = f"systematic_evaluation_{perception}.png"
-        figures.systematic(by_suite, perception, out / name)
+        name = f"systematic_evaluation_{tag}.png"
+        figures.systematic(by_suite, label, out / name)
         written.append(name)
         md += [f"![systematic evaluation]({name})", ""]
     write_atomic(out / "report.md", "\n".join(md))

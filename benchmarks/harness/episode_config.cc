@@ -9,8 +9,18 @@ void fields(ConfigFields& f, ModuleRate& c) {
   f.field("latency_s", c.latency_s, 0, 2);
 }
 
+void fields(ConfigFields& f, HandoverSimConfig& c) {
+  f.field("time_limit_s", c.time_limit_s, 1, 600);
+  f.field("goal_radius_m", c.goal_radius_m, 0.01, 1);
+  f.field("goal_hold_s", c.goal_hold_s, 0, 5);
+}
+
+double effectiveTimeLimit(const EpisodeConfig& c) { return c.protocol == "handoversim" ? c.handoversim.time_limit_s : c.time_limit_s; }
+
 void fields(ConfigFields& f, EpisodeConfig& c) {
   f.section("episode", [&c](ConfigFields& e) {
+    e.field("protocol", c.protocol, {"paper", "handoversim"});
+    section(e, "handoversim", c.handoversim);
     e.field("time_limit_s", c.time_limit_s, 1, 600);
     e.field("no_grasp_s", c.no_grasp_s, 0.1, 600);
     e.field("perception", c.perception, {"vision", "oracle"});

@@ -19,8 +19,22 @@ struct ModuleRate {
 };
 void fields(ConfigFields& f, ModuleRate& c);
 
+// HandoverSim's rules (Chao et al. 2022), for `--protocol handoversim`: success once the object, released
+// by the human, is held by both fingers with the TCP within goal_radius_m of the goal (the task's place
+// position) for goal_hold_s; failures hand contact at any force, object drop, timeout at time_limit_s from
+// the episode's start (no no_grasp failure: a robot without a grasp times out).
+struct HandoverSimConfig {
+  double time_limit_s = 13.0;
+  double goal_radius_m = 0.15;
+  double goal_hold_s = 0.1;
+};
+void fields(ConfigFields& f, HandoverSimConfig& c);
+
 struct EpisodeConfig {
-  double time_limit_s = 25.0;      // timeout (HandoverSim uses 13 s; the paper's baseline needs ~13 s)
+  // paper: success once the object is placed (episode_runner.h); handoversim: HandoverSim's rules.
+  std::string protocol = "paper";
+  HandoverSimConfig handoversim;
+  double time_limit_s = 25.0;      // timeout under the paper's protocol (the paper's baseline needs ~13 s)
   double no_grasp_s = 4.0;         // presented hand with no usable grasp this long: no_grasp
   // vision: the vision stack on rendered frames; oracle: simulator truth with noise.
   std::string perception = "vision";
@@ -37,6 +51,8 @@ struct EpisodeConfig {
   PipelineConfig pipeline;               // the robot side
 };
 void fields(ConfigFields& f, EpisodeConfig& c);
+// The timeout that applies: time_limit_s, or handoversim.time_limit_s under HandoverSim's protocol.
+double effectiveTimeLimit(const EpisodeConfig& c);
 
 // InputError naming the file and the key path for an unknown key, a wrong type or a value out of range.
 EpisodeConfig loadEpisodeConfig(const std::string& path);

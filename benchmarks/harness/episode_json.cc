@@ -33,6 +33,8 @@ nlohmann::json toJson(const EpisodeResult& r, bool timing) {
       {"failure", r.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.failure)},
       {"approach_time_s", orNull(r.approach_time_s)},
       {"total_time_s", orNull(r.total_time_s)},
+      {"protocol", r.protocol},
+      {"execution_time_s", orNull(r.execution_time_s)},
       {"grasp_attempts", r.grasp_attempts},
       {"tcp_speed", statsJson(r.tcp_speed)},
       {"tcp_acc", statsJson(r.tcp_acc)},
@@ -59,6 +61,7 @@ nlohmann::json toJson(const EpisodeResult& r, bool timing) {
       compute[m.module] = {{"calls", m.ms.count}, {"mean_ms", m.ms.mean}, {"median_ms", m.ms.median}, {"max_ms", m.ms.max}};
     j["compute"] = compute;
     j["wall_time_s"] = r.wall_time_s;
+    j["planning_time_s"] = r.planning_time_s;
     j["sim_seconds_per_wall_second"] = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
   }
   return j;
@@ -73,7 +76,8 @@ const std::vector<RequiredKey>& episodeRequiredKeys() {
       {"/tcp_jerk/median", JsonType::number_or_null}, {"/min_hand_distance_m", JsonType::number_or_null},
       {"/occluded_fraction", JsonType::number_or_null}, {"/sim_time_s", JsonType::number},
       {"/version", JsonType::string},           {"/robot_human_contacts", JsonType::array},
-      {"/grasp_attempts", JsonType::integer},   {"/tcp_acc/median", JsonType::number_or_null}};
+      {"/grasp_attempts", JsonType::integer},   {"/protocol", JsonType::string},
+      {"/execution_time_s", JsonType::number_or_null},   {"/tcp_acc/median", JsonType::number_or_null}};
   return keys;
 }
 

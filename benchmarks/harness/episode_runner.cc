@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <memory>
 
 #include "benchmarks/harness/episode_perception.h"
@@ -16,6 +17,7 @@
 #include "controller/common/scoped_timer.h"
 #include "controller/geometry/primitive_distance.h"
 #include "controller/pipeline/handover_pipeline.h"
+#include "benchmarks/harness/handoversim_success.h"
 #include "perception/io/video_writer.h"
 #include "sim/mjcf/mjcf_xml.h"
 #include "sim/mujoco/rgbd_camera.h"
@@ -97,7 +99,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
                          const EpisodeConfig& config, const EpisodeOptions& options) {
   const auto wall_start = Clock::now();
   const Method& method = methodByName(method_name);
-  scenario.checkTimesWithin(config.time_limit_s);
+  scenario.checkTimesWithin(effectiveTimeLimit(config));
   const std::string scenes = scenesDir();
 
   SceneConfig scene;
@@ -141,7 +143,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   const long trace_every = trace && trace[0] == '2' ? 20 : 250;
   const long tracking_every = std::max(1L, ticksOf(1 / config.body_tracking.rate_hz, dt));
   const long frame_every = ticksOf(1 / 30.0, dt);
-  const long limit = ticksOf(config.time_limit_s, dt);
+  const long limit = ticksOf(effectiveTimeLimit(config), dt);
 
   const std::vector<HandPrimitive> hand_shape = scenario.hand.posed(scenario.holdingWay().grip);
   std::vector<Pose> frames;
@@ -167,6 +169,8 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   RobotState state;
   RgbdFrame frame;
   bool opening_checked = false;
+  std::optional<HandoverSimSuccess> handoversim;
+  if (config.protocol == "handoversim") handoversim.emplace(config.handoversim, config.pipeline.task.place_position);
   TaskState traced_state = TaskState::kWait;
 
   long k = 0;
@@ -241,6 +245,18 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
       result.failure = "hand_contact";
       break;
     }
+    if (handoversim) {
+      const ObjectContacts& oc = monitor.objectContacts();
+      if (handoversim->update(t, monitor.released(), oc.left_finger && oc.right_finger, robot.tcpPoseTruth().translation())) {
+        result.success = true;
+        break;
+      }
+      if (monitor.dropped()) {
+        result.failure = "object_drop";
+        break;
+      }
+      continue;  // no place rule, no no_grasp failure: HandoverSim has neither
+    }
     if (task.state() == TaskState::kDropOpen && !opening_checked) {
       opening_checked = true;
       const double gap = (handover->objectPose().translation() - robot.tcpPoseTruth().translation()).norm();
@@ -284,7 +300,14 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   result.perception = config.perception;
   result.tracking = trackingStats(perception->tracking(), occluded_ticks);
   result.segmentation = segmentationStats(perception->segmentation(), approach_ticks);
-  for (auto& [module, samples] : ms) result.compute.push_back({module, summarize(samples)});
+  for (auto& [module, samples] : ms) {
+    result.compute.push_back({module, summarize(samples)});
+    // The robot's own compute (HandoverSim's planning time): all but the simulator's physics and rendering.
+    if (module != "physics" && module != "render")
+      for (double v : samples) result.planning_time_s += v / 1000;
+  }
+  result.protocol = config.protocol;
+  if (result.success && handoversim) result.execution_time_s = world.time();
   result.sim_time_s = world.time();
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   result.task_log = task.log();

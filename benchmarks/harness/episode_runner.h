@@ -53,6 +53,11 @@ struct EpisodeResult {
   bool success = false;
   std::string failure;  // empty on success
   double approach_time_s = -1, total_time_s = -1;
+  std::string protocol = "paper";  // paper | handoversim (episode_config.h)
+  // HandoverSim's times: execution = simulated time from the episode's start to success (under its
+  // protocol; -1 otherwise), planning = the robot's wall-clock compute (perception, task, motion; not the
+  // simulator's physics and rendering).
+  double execution_time_s = -1, planning_time_s = 0;
   int grasp_attempts = 0;
   Stats tcp_speed, tcp_acc, tcp_jerk;  // m/s, m/s^2, m/s^3 while the robot works (from Approach on)
   double min_hand_distance_m = 0;      // robot collision spheres to the hand's surface

@@ -15,6 +15,7 @@
 #include "benchmarks/harness/bootstrap.h"
 #include "benchmarks/harness/episode_json.h"
 #include "benchmarks/harness/feasibility.h"
+#include "benchmarks/harness/handoversim_summary.h"
 #include "benchmarks/harness/program_version.h"
 #include "benchmarks/harness/progress_line.h"
 #include "benchmarks/harness/stored_result.h"
@@ -210,6 +211,11 @@ void writeSummaries(const SuiteOptions& o, const std::vector<Config>& configs) {
           (a.contact_episodes ? " (" + fmt(a.peak_force_n, 1) + ")" : "") + " | " + failures + " |\n";
   }
   writeComparison(o, samples, md);
+  std::map<std::string, std::vector<const nlohmann::json*>> handoversim;
+  for (const Config& c : configs)
+    for (const auto& r : c.results)
+      if (r["protocol"] == "handoversim") handoversim[c.method].push_back(&r);
+  if (!handoversim.empty()) md += handoverSimSection(o.methods, handoversim);
   writeWhole(fs::path(o.out) / "summary.csv", csv);
   writeWhole(fs::path(o.out) / "summary.md", md);
   writeWhole(fs::path(o.out) / "configurations.csv", per_config);
@@ -248,7 +254,7 @@ SuiteReport runSuite(const SuiteOptions& options, const EpisodeConfig& config) {
   std::vector<Config> configs;
   for (const std::string& path : suiteScenarios(o.suite, scenes)) {
     scenarios.push_back(loadScenario(path, scenes));
-    scenarios.back().checkTimesWithin(config.time_limit_s);  // every scenario checked before any episode
+    scenarios.back().checkTimesWithin(effectiveTimeLimit(config));  // every scenario checked before any episode
     checkScenarioClearOfRobot(scenarios.back());
   }
   for (const Scenario& s : scenarios) {

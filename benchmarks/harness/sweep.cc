@@ -84,7 +84,7 @@ SweepReport runSweep(const SweepSpec& spec, const SweepOptions& o) {
   std::vector<Scenario> scenarios;
   for (const std::string& f : spec.scenario_files) {
     scenarios.push_back(loadScenario(f, scenes));
-    for (const GridPoint& p : spec.points) scenarios.back().checkTimesWithin(p.config.time_limit_s);
+    for (const GridPoint& p : spec.points) scenarios.back().checkTimesWithin(effectiveTimeLimit(p.config));
     checkScenarioClearOfRobot(scenarios.back());
   }
   std::vector<std::string> fingerprints;

@@ -5,7 +5,12 @@
 
 # The simulated episode (the harness around the robot's pipeline).
 episode:
-  time_limit_s: 25                 # timeout
+  protocol: paper                  # paper: success once placed; handoversim: HandoverSim's rules (below)
+  handoversim:                     # success: released, both fingers on it, TCP this near the place position this long
+    time_limit_s: 13               # s from the episode's start; no no_grasp failure
+    goal_radius_m: 0.15
+    goal_hold_s: 0.1
+  time_limit_s: 25                 # timeout (paper's protocol)
   no_grasp_s: 4                    # a presented hand with no usable grasp this long: no_grasp
   perception: vision               # vision: the vision stack on rendered frames; oracle: simulator truth
   body_tracking: {rate_hz: 15, latency_s: 0.05}

@@ -30,6 +30,9 @@ class Episode:
     jerk_median: float
     human_contacts: int
     version: str
+    protocol: str = "paper"  # files from before the protocols existed are the paper's
+    execution_s: float = float("nan")  # HandoverSim's times: simulated to success, under its protocol
+    planning_s: float = float("nan")   # the robot's wall-clock compute
 
 
 def _get(data, path, key, kind):
@@ -81,7 +84,10 @@ def read_episode(path):
         failure=failure or "", approach_s=approach if success else float("nan"),
         total_s=total if success else float("nan"), speed_median=_get(data, path, "tcp_speed/median", float),
         acc_median=_get(data, path, "tcp_acc/median", float), jerk_median=_get(data, path, "tcp_jerk/median", float),
-        human_contacts=len(_get(data, path, "robot_human_contacts", list)), version=str(data.get("version", "")))
+        human_contacts=len(_get(data, path, "robot_human_contacts", list)), version=str(data.get("version", "")),
+        protocol=_get(data, path, "protocol", str) if "protocol" in data else "paper",
+        execution_s=_get(data, path, "execution_time_s", float) if "execution_time_s" in data else float("nan"),
+        planning_s=_get(data, path, "planning_time_s", float) if "planning_time_s" in data else float("nan"))
 
 
 def read_tree(root):

@@ -24,7 +24,7 @@ def _errors(values, cis):
     return [lo, hi]
 
 
-def systematic(by_suite, perception, path):
+def systematic(by_suite, label, path):
     """Success rate, approach and total time per method, one row per suite (location, rotation), with the
     bootstrap's 95% intervals; the paper's stated numbers as black diamonds."""
     suites = [s for s in ("location", "rotation") if s in by_suite] or grouping.suites_in(by_suite)[:1]
@@ -50,13 +50,13 @@ def systematic(by_suite, perception, path):
                 ax.set_ylim(0, 105)
         if suite == "location" and any(m in paper.LOCATION for m in methods):
             row[0].legend(["paper (text)"], loc="lower left", fontsize=8)
-    fig.suptitle(f"Systematic evaluation ({perception} perception); bars: 95% bootstrap intervals over configurations", fontsize=10)
+    fig.suptitle(f"Systematic evaluation ({label}); bars: 95% bootstrap intervals over configurations", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
 
-def motion(by_suite, perception, path):
+def motion(by_suite, label, path):
     """Distributions over episodes (location and rotation) of the per-episode median TCP speed,
     acceleration and jerk while the robot works."""
     per_method = {}
@@ -76,14 +76,14 @@ def motion(by_suite, perception, path):
             patch.set_alpha(0.7)
         ax.set_xticks(np.arange(1, len(methods) + 1), methods, rotation=30, ha="right", fontsize=8)
         ax.set_title(f"per-episode median {title}", fontsize=10)
-    fig.suptitle(f"Motion statistics ({perception} perception, location and rotation episodes)", fontsize=10)
+    fig.suptitle(f"Motion statistics ({label}; location and rotation episodes)", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return True
 
 
-def household(by_method, perception, path):
+def household(by_method, label, path):
     """Approach time (mean of the successful episodes) per object and method; the paper's Table I rows as markers."""
     methods = grouping.methods_in(by_method)
     objects = [o for o in paper.HOUSEHOLD_OBJECTS if any("household_" + o in by_method[m] for m in methods)]
@@ -112,7 +112,7 @@ def household(by_method, perception, path):
     axes[1].set_ylim(0, 105)
     axes[1].set_xticks(x, objects)
     axes[0].legend(fontsize=7, ncol=5, loc="upper left")
-    fig.suptitle(f"Household objects, Table I ({perception} perception)", fontsize=10)
+    fig.suptitle(f"Household objects, Table I ({label})", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -19,10 +19,11 @@ def suites_in(by_suite):
 
 
 def group(episodes):
+    """(protocol, perception) -> suite -> method -> scenario -> episodes."""
     tree = collections.defaultdict(lambda: collections.defaultdict(
         lambda: collections.defaultdict(lambda: collections.defaultdict(list))))
     for e in episodes:
-        tree[e.perception][e.suite][e.method][e.scenario].append(e)
+        tree[(e.protocol, e.perception)][e.suite][e.method][e.scenario].append(e)
     return tree
 
 

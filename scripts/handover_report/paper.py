@@ -30,6 +30,9 @@ MOTION_CLAIMS = [
     "the MPC-based methods have less jerk than yang2021; mpc-goalset the least",
 ]
 
+# HandoverSim's published row for Yang et al. 2021 (its s0 split): success, execution and planning time (s).
+HANDOVERSIM_YANG2021 = {"success": 0.646, "execution": 4.86, "planning": 0.04}
+
 # Table I, the user study (four users): approach time mean and std (s), success rate, per object.
 # "Ours" is compared in this harness with mpc-r (the paper's full system selects grasps by reachability).
 HOUSEHOLD_OBJECTS = ["box", "newspaper", "plate", "mug", "remote", "toothpaste", "scissors", "towel", "pen", "spoon"]

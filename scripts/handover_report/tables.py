@@ -119,6 +119,25 @@ def household_tables(by_method):
     return app, suc
 
 
+def handoversim_table(by_method):
+    """HandoverSim's figures: success, mean execution / planning / total time of the successes, failure shares."""
+    p = paper.HANDOVERSIM_YANG2021
+    lines = ["| method | success | execution (s) | planning (s) | total (s) | hand contact | object drop | timeout |",
+             "|---|---|---|---|---|---|---|---|",
+             f"| Yang et al. 2021, HandoverSim s0 (published) | {pct(p['success'])} | {p['execution']:.2f} | {p['planning']:.2f} | "
+             f"{p['execution'] + p['planning']:.2f} | | | |"]
+    for m in grouping.methods_in(by_method):
+        eps = _episodes(by_method[m])
+        ok = [e for e in eps if e.success]
+        share = lambda f: pct(sum(e.failure == f for e in eps) / len(eps))  # noqa: E731
+        ex = np.mean([e.execution_s for e in ok]) if ok else math.nan
+        pl = np.mean([e.planning_s for e in ok]) if ok else math.nan
+        lines.append(f"| {m} | {pct(len(ok) / len(eps))} ({len(ok)}/{len(eps)}) | {sec(ex)} | "
+                     f"{'-' if not math.isfinite(pl) else f'{pl:.3f}'} | {sec(ex + pl)} | {share('hand_contact')} | "
+                     f"{share('object_drop')} | {share('timeout')} |")
+    return lines
+
+
 def motion_table(by_suite):
     """Per method, over the location and rotation episodes: quartiles of the per-episode medians."""
     per_method = collections.defaultdict(list)

@@ -108,6 +108,22 @@ class Report(unittest.TestCase):
         self.assertRegex(md, r"\| mug \| 14\.0 \+- 6\.3 \| 5\.3 \+- 1\.3 \| 3\.00 \+- 0\.00 \| 6\.50 \+- 0\.71 \|")
         self.assertRegex(md, r"\| mug \| 100\.0% \| 66\.7% \| 50\.0% \(1/2\) \| 100\.0% \(2/2\) \|")
 
+    def test_handoversim_episodes_get_their_own_section_and_table(self):
+        hs = self.root / "handoversim"
+        for seed, success in ((1, True), (2, True), (3, False)):
+            data = episode("location_banana_left_end", "mpc", seed, success, 4.0)
+            data.update(protocol="handoversim", execution_time_s=6.0 + seed if success else None, planning_time_s=0.25)
+            write(hs, data)
+        r = run_report(self.root, self.out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        md = (self.out / "report.md").read_text()
+        self.assertIn("## oracle perception, paper protocol", md)
+        self.assertIn("## oracle perception, handoversim protocol", md)
+        self.assertIn("| Yang et al. 2021, HandoverSim s0 (published) | 64.6% | 4.86 | 0.04 |", md)
+        self.assertIn("| mpc | 66.7% (2/3) | 7.50 | 0.250 | 7.75 | 0.0% | 0.0% | 33.3% |", md)
+        self.assertTrue((self.out / "systematic_evaluation_oracle_handoversim.png").exists())
+        self.assertIn("| mpc | 2 | 83.3% (5/6)", md, "the paper-protocol episodes are counted apart")
+
     def test_a_malformed_episode_exits_2_naming_the_file_and_the_key(self):
         bad = episode("location_banana_left_end", "mpc", 9, True, 4.0)
         del bad["tcp_jerk"]
