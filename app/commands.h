@@ -21,4 +21,7 @@ Command addPerceive(CLI::App& app);  // the vision stack on one frame
 Command addConfig(CLI::App& app);    // every configuration key as YAML
 Command addFeasibility(CLI::App& app);  // whether any grasp of a scenario can be reached
 
+// `handover train ARGS`: runs handover-train ARGS from this program's folder (exit 2 if it was not built).
+int runTrainer(int argc, char** argv);
+
 }  // namespace handover::cli

@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
     known += (known.empty() ? "" : ", ") + sub->get_name();
   }
   const std::string name = argc > 1 ? argv[1] : "";
+  // `handover train ...` is handover-train, the one program that links libtorch, beside this one.
+  if (name == "train") return cli::runTrainer(argc, argv);
   if (argc < 2) {
     std::cerr << app.help();
     return 2;

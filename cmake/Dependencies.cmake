@@ -21,3 +21,7 @@ foreach(_dir IN LISTS _mj_inc)
   endif()
 endforeach()
 set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mj_inc_ok}")
+
+# libtorch (Debian's libtorch-dev): only the trainer (app/train) and its test link it. Found here, at the
+# top, because its imported targets are visible only below the directory that finds them.
+find_package(Torch QUIET)

@@ -31,6 +31,10 @@ target_compile_options(handover_mpc PRIVATE -fno-math-errno)
 add_library(handover_task task/grasp_feasibility.cc task/grasp_selector.cc task/ik_reachability.cc task/task_state_machine.cc)
 target_link_libraries(handover_task PUBLIC handover_collision handover_robot handover_perception)
 
+# Learned models, run by the project's own code (trained by app/train with libtorch).
+add_library(handover_learned learned/mlp.cc learned/pose_features.cc learned/learned_reachability.cc)
+target_link_libraries(handover_learned PUBLIC handover_task handover_common)
+
 # Motion policies: the MPC's, the reactive baseline, the line proposal.
 add_library(handover_motion motion/branch_guide.cc motion/line_proposal.cc motion/rmpflow_policy.cc motion/mpc_policy.cc motion/reactive_policy.cc)
 target_link_libraries(handover_motion PUBLIC handover_mpc handover_task)

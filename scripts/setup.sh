@@ -30,6 +30,9 @@ packages=(
   python3-matplotlib
   # scripts/slurm/: sweeps on a cluster, and their test on a one-node cluster
   slurm-wlm munge
+  # handover-train (the learned models' trainer) only: libtorch, on OpenMP OpenBLAS (7-10x faster training
+  # than the reference BLAS; not the pthread build, which would oversubscribe)
+  libtorch-dev libopenblas0-openmp
 )
 missing=()
 for p in "${packages[@]}"; do

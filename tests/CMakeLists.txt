@@ -60,6 +60,7 @@ handover_test(test_grasp_feasibility handover_oracle)
 handover_test(test_reactive_policy handover_motion)
 handover_test(test_episode handover_harness)
 handover_test(test_handoversim_protocol handover_harness)
+handover_test(test_learned_reachability handover_harness)
 handover_test(test_mpc_convergence handover_harness)
 handover_test(test_task_state_machine handover_motion)
 handover_test(test_line_proposal handover_motion)
@@ -88,3 +89,8 @@ set_tests_properties(report_smoke_suite PROPERTIES FIXTURES_REQUIRED "smoke_dir;
 # The Slurm scripts (scripts/slurm/) on a one-node cluster the test starts (Debian's slurm-wlm and munge).
 add_test(NAME slurm_sweep COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/one_node_sweep.sh $<TARGET_FILE:handover>)
 set_tests_properties(slurm_sweep PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "PASS: 3 shards")
+
+# The trainer's networks (libtorch) against the project's inference; only where libtorch is installed.
+if(TARGET handover_torch_mlp)
+  handover_test(test_mlp_torch handover_torch_mlp)
+endif()

@@ -5,6 +5,7 @@
 // obstacle for the arm (the grasp's own check keeps the open gripper clear of it). A configuration whose
 // every grasp fails is infeasible: no method can succeed there, so its failures are not a method's.
 #include <string>
+#include <vector>
 
 #include "controller/collision/obstacles.h"
 #include "controller/task/grasp_feasibility.h"
@@ -23,6 +24,15 @@ struct ScenarioFeasibility {
   GraspReach reach;
   std::string reason;  // when infeasible: no grasps, or what blocked the last grasp checked
 };
+
+// The grasps the oracle offers at the scenario's handover pose (no noise), base frame, best scored first:
+// clear of the hand and the table, not from behind; each once (unflipped), with its index among the
+// sampled grasps.
+struct OfferedGrasp {
+  int id;
+  Pose T_base_tcp;
+};
+std::vector<OfferedGrasp> offeredGrasps(const Scenario& scenario, const OracleGraspConfig& oracle);
 
 ScenarioFeasibility checkScenarioFeasibility(const Scenario& scenario, const OracleGraspConfig& oracle,
                                              const GraspFeasibility& feasibility, double standoff_m,

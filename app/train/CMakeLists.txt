@@ -1,0 +1,10 @@
+# handover-train: the learned models' trainer, the one program that links libtorch (Debian's libtorch-dev).
+if(NOT Torch_FOUND)
+  message(STATUS "libtorch not found: handover-train (handover train) is not built")
+  return()
+endif()
+add_library(handover_torch_mlp torch_mlp.cc)
+target_include_directories(handover_torch_mlp PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(handover_torch_mlp PUBLIC handover_learned ${TORCH_LIBRARIES})
+add_executable(handover-train main.cc)
+target_link_libraries(handover-train PRIVATE handover_torch_mlp handover_harness CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,0 +1,166 @@
+// handover-train: trains the learned models with libtorch (a program of its own, so that only it links
+// libtorch; `handover train ...` runs it). Models are written in the project's own format
+// (controller/learned/mlp.h) and run by the project's own code.
+#include <CLI/CLI.hpp>
+#include <torch/torch.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "app/train/torch_mlp.h"
+#include "benchmarks/harness/rank_metrics.h"
+#include "benchmarks/harness/reachability_dataset.h"
+#include "benchmarks/harness/suite.h"
+#include "controller/common/input_error.h"
+#include "controller/common/scenes_dir.h"
+#include "controller/common/write_file.h"
+#include "controller/learned/pose_features.h"
+#include "sim/mjcf/scene_builder.h"
+
+namespace handover {
+namespace {
+
+struct ReachabilityOptions {
+  std::string out;
+  ReachabilityDatasetOptions data;
+  MlpTraining training;
+  bool install = false;
+};
+
+Mlp::Matrix features(const std::string& encoding, const std::vector<const ReachabilitySample*>& s) {
+  Mlp::Matrix x(poseFeatureCount(encoding), s.size());
+  for (size_t i = 0; i < s.size(); ++i) poseFeatures(encoding, s[i]->T_base_tcp, x.col(i).data());
+  return x;
+}
+
+Mlp::Vector labels(const std::vector<const ReachabilitySample*>& s) {
+  Mlp::Vector y(s.size());
+  for (size_t i = 0; i < s.size(); ++i) y[i] = static_cast<float>(s[i]->label);
+  return y;
+}
+
+int trainReachability(const ReachabilityOptions& o) {
+  namespace fs = std::filesystem;
+  checkWritableDir(o.out);
+  const std::string scenes = scenesDir();
+  const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenes));
+  std::vector<Scenario> scenarios;
+  for (const std::string& f : suiteScenarios("perception", scenes)) scenarios.push_back(loadScenario(f, scenes));
+  std::fprintf(stderr, "reachability: labelling %d workspace poses and the offered grasps of %zu scenarios (%d IK seeds each)\n",
+               o.data.workspace_poses, scenarios.size(), o.data.ik_seeds);
+  const std::vector<ReachabilitySample> data = makeReachabilityDataset(o.data, chain, scenarios);
+  writeWhole(fs::path(o.out) / "reachability_dataset.csv", reachabilityCsv(data));
+  std::vector<const ReachabilitySample*> split[3];
+  for (const ReachabilitySample& s : data) split[static_cast<int>(s.split)].push_back(&s);
+  std::fprintf(stderr, "reachability: %zu train, %zu validation, %zu test samples\n", split[0].size(), split[1].size(), split[2].size());
+
+  nlohmann::json metrics;
+  metrics["samples"] = {{"train", split[0].size()}, {"validation", split[1].size()}, {"test", split[2].size()}};
+  metrics["options"] = {{"workspace_poses", o.data.workspace_poses}, {"perturbations_per_grasp", o.data.perturbations_per_grasp},
+                        {"ik_seeds", o.data.ik_seeds}, {"cell_m", o.data.cell_m}, {"seed", o.data.seed},
+                        {"epochs", o.training.epochs}, {"batch", o.training.batch}, {"learning_rate", o.training.learning_rate}};
+  std::string best;
+  double best_validation = -2;
+  for (const std::string encoding : {"rpy", "rot6d"}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Mlp net = trainMlp("reachability", encoding, features(encoding, split[0]), labels(split[0]), features(encoding, split[1]),
+                             labels(split[1]), o.training, [&](int epoch, double train, double val) {
+                               if (epoch % 20 == 0 || epoch + 1 == o.training.epochs)
+                                 std::fprintf(stderr, "  %s epoch %d: loss %.4f, validation %.4f\n", encoding.c_str(), epoch, train, val);
+                             });
+    const double train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    net.save((fs::path(o.out) / ("reachability_" + encoding + ".mlp")).string());
+    nlohmann::json m;
+    for (int k : {1, 2}) {
+      const Mlp::Matrix x = features(encoding, split[k]);
+      Mlp::Vector y;
+      std::vector<Mlp::Matrix> work;
+      net.forward(x, y, work);
+      std::vector<double> model(y.data(), y.data() + y.size()), ik, workspace_model, workspace_ik;
+      std::vector<std::string> group;
+      for (size_t i = 0; i < split[k].size(); ++i) {
+        ik.push_back(split[k][i]->label);
+        group.push_back(split[k][i]->perturbed ? "" : split[k][i]->group);
+        if (split[k][i]->group.empty()) {
+          workspace_model.push_back(model[i]);
+          workspace_ik.push_back(ik[i]);
+        }
+      }
+      const TopOneAgreement exact = topOneAgreement(group, model, ik), near = topOneAgreement(group, model, ik, 0.01);
+      const std::string name = k == 1 ? "validation" : "test";
+      m[name] = {{"spearman", spearman(model, ik)}, {"spearman_workspace", spearman(workspace_model, workspace_ik)},
+                 {"top1_groups", exact.groups}, {"top1_exact", exact.rate()}, {"top1_within_0.01", near.rate()}};
+      if (k == 2) {
+        // The project's inference against libtorch's on the held-out poses.
+        const std::vector<float> torch_out = torchOutputs(net, x);
+        double diff = 0;
+        for (size_t i = 0; i < torch_out.size(); ++i) diff = std::max(diff, std::abs(double(torch_out[i]) - model[i]));
+        m["max_abs_diff_to_libtorch"] = diff;
+      }
+    }
+    m["train_seconds"] = train_s;
+    metrics[encoding] = m;
+    std::fprintf(stderr, "reachability %s: test Spearman %.3f (workspace %.3f), top-1 %d/%d exact, %.2f within 0.01; %.0f s\n",
+                 encoding.c_str(), m["test"]["spearman"].get<double>(), m["test"]["spearman_workspace"].get<double>(),
+                 static_cast<int>(std::lround(m["test"]["top1_exact"].get<double>() * m["test"]["top1_groups"].get<int>())),
+                 m["test"]["top1_groups"].get<int>(), m["test"]["top1_within_0.01"].get<double>(), train_s);
+    if (m["validation"]["spearman"].get<double>() > best_validation) {
+      best_validation = m["validation"]["spearman"].get<double>();
+      best = encoding;
+    }
+  }
+  metrics["chosen"] = best;
+  writeWhole(fs::path(o.out) / "reachability_metrics.json", metrics.dump(2) + "\n");
+  if (o.install) {
+    fs::create_directories(fs::path(scenes) / "models");
+    fs::copy_file(fs::path(o.out) / ("reachability_" + best + ".mlp"), fs::path(scenes) / "models" / "reachability.mlp",
+                  fs::copy_options::overwrite_existing);
+    writeWhole(fs::path(scenes) / "models" / "reachability_metrics.json", metrics.dump(2) + "\n");
+    std::fprintf(stderr, "reachability: installed the %s model as %s/models/reachability.mlp\n", best.c_str(), scenes.c_str());
+  }
+  std::cout << "reachability: " << o.out << "/reachability_rpy.mlp, reachability_rot6d.mlp, reachability_metrics.json, "
+            << "reachability_dataset.csv; chosen by validation: " << best << "\n";
+  return 0;
+}
+
+}  // namespace
+}  // namespace handover
+
+int main(int argc, char** argv) {
+  using namespace handover;
+  CLI::App app("handover-train: trains the learned models with libtorch (run as `handover train ...`).", "handover train");
+  app.require_subcommand(1);
+  auto r = std::make_shared<ReachabilityOptions>();
+  r->data.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  CLI::App* reach = app.add_subcommand("reachability", "The reachability dataset (IK labels, split by region), the paper's MLP "
+                                                       "(x, y, z, roll, pitch, yaw) and a rot6d variant, compared on the test split");
+  reach->add_option("--out", r->out, "folder for the dataset, both models and the metrics")->required();
+  reach->add_option("--poses", r->data.workspace_poses, "workspace poses")->capture_default_str()->check(CLI::Range(10, 1000000));
+  reach->add_option("--perturbations", r->data.perturbations_per_grasp, "perturbed copies of each offered grasp")->capture_default_str()->check(CLI::Range(0, 100));
+  reach->add_option("--ik-seeds", r->data.ik_seeds, "IK seeds per label")->capture_default_str()->check(CLI::Range(3, 1000));
+  reach->add_option("--epochs", r->training.epochs, "training epochs")->capture_default_str()->check(CLI::Range(1, 100000));
+  reach->add_option("--seed", r->data.seed, "seed of the dataset and the training")->capture_default_str();
+  reach->add_option("--jobs", r->data.jobs, "threads labelling the dataset (training runs on one)")->capture_default_str()->check(CLI::Range(1, 256));
+  reach->add_flag("--install", r->install, "copy the model chosen by validation to scenes/models/reachability.mlp");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  torch::set_num_threads(1);  // deterministic for a seed
+  try {
+    r->training.seed = r->data.seed;
+    if (reach->parsed()) return trainReachability(*r);
+  } catch (const InputError& e) {
+    std::cerr << "handover train: " << e.what() << "\n";
+    return 2;
+  } catch (const OutputError& e) {
+    std::cerr << "handover train: " << e.what() << "\n";
+    return 3;
+  }
+  return 2;
+}
