@@ -16,7 +16,7 @@ namespace handover::cli {
 
 namespace {
 struct BenchOptions {
-  std::string suite, out, config, perception, protocol;
+  std::string suite, out, config, perception, protocol, reachability;
   std::string methods;  // comma-separated; unset: all
   int trials = 0, successes = 0;  // 0: the suite's default
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -43,6 +43,7 @@ Command addBench(CLI::App& app) {
       ->check(CLI::IsMember({"vision", "oracle"}));
   c->add_option("--protocol", o->protocol, "paper (success once placed) or handoversim (HandoverSim's rules: success held near the goal, 13 s timeout); default: the configuration's; handoversim runs --trials 3 --successes 3 unless given, a fixed number of trials")
       ->check(CLI::IsMember({"paper", "handoversim"}));
+  c->add_option("--reachability", o->reachability, "the -R methods' reachability model: ik (solved per grasp) or learned (the shipped MLP); default: the configuration's")->check(CLI::IsMember({"ik", "learned"}));
   c->add_flag("--quiet", o->quiet, "no progress line");
   return [o, methods] {
     SuiteOptions s;
@@ -62,6 +63,7 @@ Command addBench(CLI::App& app) {
     if (!o->config.empty()) config = loadEpisodeConfig(o->config);
     if (!o->perception.empty()) config.perception = o->perception;
     if (!o->protocol.empty()) config.protocol = o->protocol;
+    if (!o->reachability.empty()) config.pipeline.selection.reachability = o->reachability;
     // HandoverSim's rate is over every trial: stopping at the third success would bias it upwards.
     const bool fixed_trials = config.protocol == "handoversim";
     s.max_trials = o->trials ? o->trials : (s.suite == "smoke" ? 1 : fixed_trials ? 3 : 5);

@@ -13,7 +13,7 @@ namespace handover::cli {
 
 namespace {
 struct RunOptions {
-  std::string scenario, method, out, record, config, perception, protocol;
+  std::string scenario, method, out, record, config, perception, protocol, reachability;
   int seed = 1;
 };
 }  // namespace
@@ -33,6 +33,7 @@ Command addRun(CLI::App& app) {
       ->check(CLI::IsMember({"vision", "oracle"}));
   c->add_option("--protocol", o->protocol, "paper (success once placed) or handoversim (HandoverSim's rules: success held near the goal, 13 s timeout); default: the configuration's")
       ->check(CLI::IsMember({"paper", "handoversim"}));
+  c->add_option("--reachability", o->reachability, "the -R methods' reachability model: ik (solved per grasp) or learned (the shipped MLP); default: the configuration's")->check(CLI::IsMember({"ik", "learned"}));
   return [o] {
     const Scenario scenario = loadScenario(o->scenario, scenesDir());
     methodByName(o->method);  // fail before any work
@@ -40,6 +41,7 @@ Command addRun(CLI::App& app) {
     if (!o->config.empty()) config = loadEpisodeConfig(o->config);
     if (!o->perception.empty()) config.perception = o->perception;
     if (!o->protocol.empty()) config.protocol = o->protocol;
+    if (!o->reachability.empty()) config.pipeline.selection.reachability = o->reachability;
     EpisodeOptions options;
     // Output folders are checked before the episode is simulated, not after.
     if (!o->record.empty()) {

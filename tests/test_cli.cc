@@ -128,6 +128,7 @@ TEST(Cli, EverySubcommandAnswersHelpWithItsOptions) {
       {"feasibility", {"--scenario", "--config"}},
       {"sweep", {"--spec", "--out", "--jobs", "--shard", "--merge", "--dry-run", "--quiet"}},
       {"video", {"--scenario", "--methods", "--out", "--seed", "--perception", "--config", "--width", "=640", "--height", "--jobs"}},
+      {"reachability", {"--poses", "--out"}},
       {"fk", {"--q"}},
       {"config", {"--config"}}};
   for (const auto& [command, options] : expected) {
@@ -142,7 +143,7 @@ TEST(Cli, EverySubcommandAnswersHelpWithItsOptions) {
   EXPECT_NE(top.out.find("Exit codes: 0 success, 1 the handover failed"), std::string::npos) << top.out;
   const Result unknown = run("simulate --scenario x");
   EXPECT_EQ(unknown.code, 2);
-  EXPECT_NE(unknown.out.find("unknown command 'simulate' (known: run, bench, sweep, video, render, perceive, reach, feasibility, fk, config"), std::string::npos)
+  EXPECT_NE(unknown.out.find("unknown command 'simulate' (known: run, bench, sweep, video, render, perceive, reach, feasibility, reachability, fk, config"), std::string::npos)
       << unknown.out;
 }
 

@@ -10,6 +10,11 @@
 #include "controller/common/input_error.h"
 #include "controller/learned/learned_reachability.h"
 #include "controller/learned/pose_features.h"
+#include "benchmarks/harness/reachability_dataset.h"
+#include "controller/common/scenes_dir.h"
+#include "controller/task/ik_reachability.h"
+#include "sim/mjcf/scene_builder.h"
+#include "sim/oracle/scenario_feasibility.h"
 
 namespace handover {
 namespace {
@@ -129,6 +134,28 @@ TEST(RankMetrics, SpearmanAndTopOne) {
   EXPECT_EQ(t.groups, 2);
   EXPECT_EQ(t.agreed, 1);
   EXPECT_EQ(topOneAgreement({"b", "b"}, {0.2, 0.8}, {0.5, 0.45}, 0.1).agreed, 1) << "within the tolerance";
+}
+
+}  // namespace
+}  // namespace handover
+
+namespace handover {
+namespace {
+
+// The shipped model orders the grasps the oracle offers on shipped scenarios as the IK score does.
+TEST(ShippedReachability, RanksOfferedGraspsAsTheIkScoreDoes) {
+  const LearnedReachability model = LearnedReachability::load(shippedReachabilityModel(scenesDir()));
+  const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenesDir()));
+  const IkReachability ik(chain, reachabilityLabelSeeds(chain, 16, 1));
+  std::vector<Pose> poses;
+  for (const char* s : {"location_banana_left_below", "location_cracker_box_right_side", "household_mug"})
+    for (const OfferedGrasp& g : offeredGrasps(loadScenario(scenesDir() + "/scenarios/" + s + ".yaml", scenesDir()), OracleGraspConfig{}))
+      poses.push_back(g.T_base_tcp);
+  ASSERT_GT(poses.size(), 30u);
+  std::vector<double> learned, exact(poses.size());
+  model.scoreBatch(poses, learned);
+  for (size_t i = 0; i < poses.size(); ++i) exact[i] = ik.score(poses[i]);
+  EXPECT_GT(spearman(learned, exact), 0.85);
 }
 
 }  // namespace

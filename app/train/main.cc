@@ -63,18 +63,33 @@ int trainReachability(const ReachabilityOptions& o) {
   metrics["options"] = {{"workspace_poses", o.data.workspace_poses}, {"perturbations_per_grasp", o.data.perturbations_per_grasp},
                         {"ik_seeds", o.data.ik_seeds}, {"cell_m", o.data.cell_m}, {"seed", o.data.seed},
                         {"epochs", o.training.epochs}, {"batch", o.training.batch}, {"learning_rate", o.training.learning_rate}};
-  std::string best;
-  double best_validation = -2;
-  for (const std::string encoding : {"rpy", "rot6d"}) {
+  // The paper's network, the same on a continuous rotation encoding, and a smaller one for speed.
+  struct Variant {
+    std::string name, encoding;
+    std::vector<int> hidden;
+  };
+  const std::vector<Variant> variants = {{"rpy", "rpy", {64, 64, 64, 64, 64}},
+                                         {"rot6d", "rot6d", {64, 64, 64, 64, 64}},
+                                         {"rot6d_small", "rot6d", {32, 32, 32}}};
+  std::vector<std::pair<double, size_t>> validation;  // Spearman, weights
+  for (const Variant& v : variants) {
+    const std::string& encoding = v.encoding;
+    MlpTraining training = o.training;
+    training.hidden = v.hidden;
     const auto t0 = std::chrono::steady_clock::now();
     const Mlp net = trainMlp("reachability", encoding, features(encoding, split[0]), labels(split[0]), features(encoding, split[1]),
-                             labels(split[1]), o.training, [&](int epoch, double train, double val) {
+                             labels(split[1]), training, [&](int epoch, double train, double val) {
                                if (epoch % 20 == 0 || epoch + 1 == o.training.epochs)
-                                 std::fprintf(stderr, "  %s epoch %d: loss %.4f, validation %.4f\n", encoding.c_str(), epoch, train, val);
+                                 std::fprintf(stderr, "  %s epoch %d: loss %.4f, validation %.4f\n", v.name.c_str(), epoch, train, val);
                              });
     const double train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    net.save((fs::path(o.out) / ("reachability_" + encoding + ".mlp")).string());
+    net.save((fs::path(o.out) / ("reachability_" + v.name + ".mlp")).string());
+    size_t weights = 0;
+    for (const Mlp::Layer& l : net.layers()) weights += l.W.size() + l.b.size();
     nlohmann::json m;
+    m["encoding"] = encoding;
+    m["hidden"] = v.hidden;
+    m["weights"] = weights;
     for (int k : {1, 2}) {
       const Mlp::Matrix x = features(encoding, split[k]);
       Mlp::Vector y;
@@ -103,17 +118,23 @@ int trainReachability(const ReachabilityOptions& o) {
       }
     }
     m["train_seconds"] = train_s;
-    metrics[encoding] = m;
+    metrics[v.name] = m;
+    validation.push_back({m["validation"]["spearman"].get<double>(), weights});
     std::fprintf(stderr, "reachability %s: test Spearman %.3f (workspace %.3f), top-1 %d/%d exact, %.2f within 0.01; %.0f s\n",
-                 encoding.c_str(), m["test"]["spearman"].get<double>(), m["test"]["spearman_workspace"].get<double>(),
+                 v.name.c_str(), m["test"]["spearman"].get<double>(), m["test"]["spearman_workspace"].get<double>(),
                  static_cast<int>(std::lround(m["test"]["top1_exact"].get<double>() * m["test"]["top1_groups"].get<int>())),
                  m["test"]["top1_groups"].get<int>(), m["test"]["top1_within_0.01"].get<double>(), train_s);
-    if (m["validation"]["spearman"].get<double>() > best_validation) {
-      best_validation = m["validation"]["spearman"].get<double>();
-      best = encoding;
-    }
   }
+  // Shipped: the smallest network within 0.01 of the best validation Spearman (the test split decides nothing).
+  double top = -2;
+  for (const auto& [rho, w] : validation) top = std::max(top, rho);
+  size_t chosen = 0;
+  for (size_t i = 0; i < variants.size(); ++i)
+    if (validation[i].first >= top - 0.01 && (validation[chosen].first < top - 0.01 || validation[i].second < validation[chosen].second))
+      chosen = i;
+  const std::string best = variants[chosen].name;
   metrics["chosen"] = best;
+  metrics["chosen_by"] = "the fewest weights within 0.01 of the best validation Spearman";
   writeWhole(fs::path(o.out) / "reachability_metrics.json", metrics.dump(2) + "\n");
   if (o.install) {
     fs::create_directories(fs::path(scenes) / "models");
@@ -122,7 +143,7 @@ int trainReachability(const ReachabilityOptions& o) {
     writeWhole(fs::path(scenes) / "models" / "reachability_metrics.json", metrics.dump(2) + "\n");
     std::fprintf(stderr, "reachability: installed the %s model as %s/models/reachability.mlp\n", best.c_str(), scenes.c_str());
   }
-  std::cout << "reachability: " << o.out << "/reachability_rpy.mlp, reachability_rot6d.mlp, reachability_metrics.json, "
+  std::cout << "reachability: " << o.out << "/reachability_{rpy,rot6d,rot6d_small}.mlp, reachability_metrics.json, "
             << "reachability_dataset.csv; chosen by validation: " << best << "\n";
   return 0;
 }

@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "benchmarks/harness/yardstick_scene.h"
+#include "benchmarks/micro/local_yardstick.h"
 #include "benchmarks/micro/yardstick.h"
 
 #include "controller/mpc/cost_factory.h"
@@ -35,29 +36,6 @@ struct Problem {
   }
 };
 
-// The unit measured beside the work, 400 yardstick steps (about 10 ms) after every 32 iterations, timing
-// paused: this VM's speed drifts by tens of percent within minutes, and the yardstick measured once in a
-// run moved the ratio with it (11.6 and 23.4 for the same iteration a minute apart).
-class LocalYardstick {
- public:
-  void between(benchmark::State& state) {
-    if (++iterations_ % 32 != 0) return;
-    state.PauseTiming();
-    const auto start = std::chrono::steady_clock::now();
-    for (int i = 0; i < 400; ++i) scene_.step();
-    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    steps_ += 400;
-    state.ResumeTiming();
-  }
-  void report(benchmark::State& state) const {
-    if (steps_ > 0) state.counters["yardstick_s"] = seconds_ / static_cast<double>(steps_);
-  }
-
- private:
-  YardstickScene scene_;
-  long iterations_ = 0, steps_ = 0;
-  double seconds_ = 0;
-};
 
 // range(0): threads (the particle blocks split between them; results do not depend on it).
 void BM_MppiIteration(benchmark::State& state) {

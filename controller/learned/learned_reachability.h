@@ -18,7 +18,7 @@ class LearnedReachability final : public ReachabilityModel {
 
   double score(const Pose& T_base_tcp) const override;
   // Scores of every pose, in order; allocation-free after the first call with a batch of its size.
-  void scoreBatch(const std::vector<Pose>& poses, std::vector<double>& scores) const;
+  void scoreBatch(const std::vector<Pose>& poses, std::vector<double>& scores) const override;
 
   const Mlp& net() const { return net_; }
 

@@ -3,12 +3,15 @@
 #include "controller/motion/rmpflow_policy.h"
 
 #include "controller/common/input_error.h"
+#include "controller/common/scenes_dir.h"
 #include "controller/common/scoped_timer.h"
 #include "controller/kinematics/inverse_kinematics.h"
+#include "controller/learned/learned_reachability.h"
 #include "controller/motion/mpc_policy.h"
 #include "controller/motion/reactive_policy.h"
 #include "controller/mpc/mppi.h"
 #include "controller/robot/panda_constants.h"
+#include "controller/task/ik_reachability.h"
 
 namespace handover {
 namespace {
@@ -20,6 +23,14 @@ Pose placePose(const Eigen::Vector3d& p) {
   return T;
 }
 
+// The -R methods' model; none for the others.
+std::unique_ptr<ReachabilityModel> makeReachability(const GraspSelectionConfig& c, const Method& method, const KinematicChain& chain) {
+  if (!method.reachability) return nullptr;
+  if (c.reachability == "learned")
+    return std::make_unique<LearnedReachability>(LearnedReachability::load(shippedReachabilityModel(scenesDir())));
+  return std::make_unique<IkReachability>(chain, defaultIkSeeds());
+}
+
 }  // namespace
 
 HandoverPipeline::HandoverPipeline(const PipelineConfig& config, const Method& method, const KinematicChain& chain,
@@ -28,8 +39,8 @@ HandoverPipeline::HandoverPipeline(const PipelineConfig& config, const Method& m
     : config_(config),
       method_(method),
       robot_(robot),
-      reachability_(chain, defaultIkSeeds()),
-      selector_(config.selection, method.reachability ? &reachability_ : nullptr, chain.tipPose(pandaHome())),
+      reachability_(makeReachability(config.selection, method, chain)),
+      selector_(config.selection, reachability_.get(), chain.tipPose(pandaHome())),
       contact_(config.contact) {
   const Vec7 q_home = pandaHome();
   const IkResult place = solveIk(chain, placePose(config.task.place_position), q_home);

@@ -22,7 +22,7 @@
 #include "controller/robot/robot_hardware.h"
 #include "controller/task/contact_detector.h"
 #include "controller/task/grasp_selector.h"
-#include "controller/task/ik_reachability.h"
+#include "controller/task/reachability.h"
 #include "controller/task/task_state_machine.h"
 
 namespace handover {
@@ -64,7 +64,7 @@ class HandoverPipeline {
   PipelineConfig config_;
   Method method_;
   RobotHardware& robot_;
-  IkReachability reachability_;
+  std::unique_ptr<ReachabilityModel> reachability_;  // the -R methods' (selection.reachability)
   GraspSelector selector_;
   ForceThresholdContact contact_;
   std::unique_ptr<TaskStateMachine> task_;

@@ -15,6 +15,7 @@ void fields(ConfigFields& f, GraspSelectionConfig& c) {
   f.field("reach_scale", c.reach_scale, 1e-6, 10);
   f.field("min_reachability", c.min_reachability, -10, 10);
   f.field("rotation_weight", c.rotation_weight, 0, 10);
+  f.field("reachability", c.reachability, {"ik", "learned"});
 }
 
 GraspSelector::GraspSelector(const GraspSelectionConfig& config, const ReachabilityModel* reachability,
@@ -24,13 +25,23 @@ GraspSelector::GraspSelector(const GraspSelectionConfig& config, const Reachabil
 std::vector<GraspSelector::Scored> GraspSelector::evaluate(const std::vector<GraspCandidate>& grasps) const {
   const GraspSelectionConfig& c = config_;
   std::vector<Scored> out;
+  // Both flips of every grasp, scored by the reachability model in one batch.
+  std::vector<Pose> poses;
   for (const GraspCandidate& g : grasps) {
+    poses.push_back(g.T_base_grasp);
+    poses.push_back(flippedGrasp(g.T_base_grasp));
+  }
+  std::vector<double> reach;
+  if (reachability_) reachability_->scoreBatch(poses, reach);
+  for (size_t i = 0; i < grasps.size(); ++i) {
+    const GraspCandidate& g = grasps[i];
     std::optional<Scored> best;
-    for (const Pose& T : {g.T_base_grasp, flippedGrasp(g.T_base_grasp)}) {
+    for (size_t flip = 0; flip < 2; ++flip) {
+      const Pose& T = poses[2 * i + flip];
       double cost = c.w_score * std::max(c.min_score - g.score, 0.0) + c.w_home * poseDistance(T, home_, c.rotation_weight);
       if (previous_) cost += c.w_prev * poseDistance(T, previous_->T_base_grasp, c.rotation_weight);
       if (reachability_) {
-        const double R = reachability_->score(T);
+        const double R = reach[2 * i + flip];
         if (R < c.min_reachability) continue;
         cost -= c.w_reach * R / c.reach_scale;
       }
