@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The report of a results folder: the paper's figures and tables from the per-episode JSON files.
 
     scripts/report.py RESULTS_DIR [--out DIR]

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The report of a parameter sweep (`handover sweep`): per grid point and method, success rate and times
 with 95% bootstrap intervals; one plot per grid key.
 

@@ -17,9 +17,14 @@ class Pooled:
         # groups: list (one per configuration) of lists of Episode
         self.episodes = np.array([len(g) for g in groups], dtype=float)
         self.successes = np.array([sum(e.success for e in g) for g in groups], dtype=float)
-        self.times = np.array([sum(1 for e in g if e.success) for g in groups], dtype=float)
-        self.approach = np.array([sum(e.approach_s for e in g if e.success) for g in groups], dtype=float)
-        self.total = np.array([sum(e.total_s for e in g if e.success) for g in groups], dtype=float)
+        # Times of the successes that have them (under HandoverSim's protocol a success may end before the
+        # paper's total time is defined).
+        def finite(g, attr):
+            return [getattr(e, attr) for e in g if e.success and math.isfinite(getattr(e, attr))]
+        self.approach_n = np.array([len(finite(g, "approach_s")) for g in groups], dtype=float)
+        self.total_n = np.array([len(finite(g, "total_s")) for g in groups], dtype=float)
+        self.approach = np.array([sum(finite(g, "approach_s")) for g in groups], dtype=float)
+        self.total = np.array([sum(finite(g, "total_s")) for g in groups], dtype=float)
 
     def figures(self, draw=None):
         """(success rate, approach mean, total mean) of the configurations `draw` (rows of indices) or all."""
@@ -27,9 +32,8 @@ class Pooled:
             draw = np.arange(len(self.episodes))[None, :]
         with np.errstate(invalid="ignore", divide="ignore"):
             rate = self.successes[draw].sum(1) / self.episodes[draw].sum(1)
-            n = self.times[draw].sum(1)
-            approach = self.approach[draw].sum(1) / n
-            total = self.total[draw].sum(1) / n
+            approach = self.approach[draw].sum(1) / self.approach_n[draw].sum(1)
+            total = self.total[draw].sum(1) / self.total_n[draw].sum(1)
         return rate, approach, total
 
 

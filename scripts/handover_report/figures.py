@@ -19,8 +19,10 @@ def _color(m):
 
 
 def _errors(values, cis):
-    lo = [v - c[0] if math.isfinite(c[0]) else 0 for v, c in zip(values, cis)]
-    hi = [c[1] - v if math.isfinite(c[1]) else 0 for v, c in zip(values, cis)]
+    """Whisker lengths; none where there is no interval (a bar without successes), and never negative: a
+    pooled estimate can fall outside the percentiles of its resamples when few configurations hold it."""
+    lo = [max(0.0, v - c[0]) if math.isfinite(c[0]) else 0 for v, c in zip(values, cis)]
+    hi = [max(0.0, c[1] - v) if math.isfinite(c[1]) else 0 for v, c in zip(values, cis)]
     return [lo, hi]
 
 
