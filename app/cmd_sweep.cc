@@ -38,13 +38,17 @@ Command addSweep(CLI::App& app) {
     if (!o->shard.empty()) parseShard(o->shard, s.shard_index, s.shard_count);
     if (o->merge && s.shard_count > 1) throw UsageError("--merge with --shard: a merge covers the whole sweep");
     SweepSpec spec = loadSweepSpec(o->spec);
-    if (!o->protocol.empty())
+    if (!o->protocol.empty()) {
+      if (std::find(spec.grid_keys.begin(), spec.grid_keys.end(), "episode.protocol") != spec.grid_keys.end())
+        throw UsageError("--protocol: the spec's grid varies episode.protocol");
       for (GridPoint& p : spec.points) p.config.protocol = o->protocol;
+    }
     s.out = o->out;
     s.jobs = o->jobs;
     s.merge = o->merge;
     s.dry_run = o->dry_run;
     s.progress = !o->quiet;
+    checkSweepDistinct(spec);
     if (!s.dry_run) checkWritableDir(s.out);
     const SweepReport r = runSweep(spec, s);
     if (s.dry_run) {

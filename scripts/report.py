@@ -46,8 +46,10 @@ def report(root, out):
         md += [f"## {perception} perception, {protocol} protocol", ""]
         if protocol == "handoversim":
             md += ["HandoverSim's rules (`--protocol handoversim`): success once the released object is held by both "
-                   "fingers within 0.15 m of the goal for 0.1 s; hand contact, object drop, timeout at 13 s from the "
-                   "episode's start. Execution: simulated time to success; planning: the robot's wall-clock compute.", ""]
+                   "fingers near the goal (defaults: within 0.15 m for 0.1 s; `episode.handoversim` of the run "
+                   "configuration may change them, and summary.md states the values used); hand contact, object drop, "
+                   "timeout (default 13 s from the episode's start). Execution: simulated time to success; planning: "
+                   "the robot's wall-clock compute.", ""]
         for suite in grouping.suites_in(by_suite):
             md += [f"### {suite}", ""] + tables.method_table(suite, by_suite[suite]) + [""]
             if protocol == "handoversim":

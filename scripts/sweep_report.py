@@ -53,8 +53,9 @@ def read_sweep(path):
             raise ReportError(f"{path}: line {n}: {len(r)} fields, the header has {len(head)}")
         try:
             success = {"1": True, "0": False}[r[col["success"]]]
-            approach = float(r[col["approach_time_s"]]) if success else math.nan
-            total = float(r[col["total_time_s"]]) if success else math.nan
+            # An empty time: a failure, or a HandoverSim success that ended before the paper's total time.
+            approach = float(r[col["approach_time_s"]]) if success and r[col["approach_time_s"]] else math.nan
+            total = float(r[col["total_time_s"]]) if success and r[col["total_time_s"]] else math.nan
             point = int(r[col["point"]])
         except (KeyError, ValueError):
             raise ReportError(f"{path}: line {n}: success must be 0 or 1, point an integer, times numbers") from None
@@ -116,8 +117,9 @@ def plot(keys, k, episodes, path):
         offset = (j - (len(methods) - 1) / 2) * 0.05
         for ax, i, scale in ((axes[0], 0, 100), (axes[1], 1, 1)):
             ys = [scale * s[0][i] for s in stats]
-            lo = [y - scale * s[1][i][0] if math.isfinite(s[1][i][0]) else 0 for y, s in zip(ys, stats)]
-            hi = [scale * s[1][i][1] - y if math.isfinite(s[1][i][1]) else 0 for y, s in zip(ys, stats)]
+            # Never negative: a pooled estimate can fall outside its resamples' percentiles.
+            lo = [max(0.0, y - scale * s[1][i][0]) if math.isfinite(s[1][i][0]) and math.isfinite(y) else 0 for y, s in zip(ys, stats)]
+            hi = [max(0.0, scale * s[1][i][1] - y) if math.isfinite(s[1][i][1]) and math.isfinite(y) else 0 for y, s in zip(ys, stats)]
             ax.errorbar([xi + offset for xi in x], ys, yerr=[lo, hi], marker="o", capsize=3, label=m)
     for ax, title in zip(axes, ("success rate (%)", "approach time (s)")):
         ax.set_xticks(x, values)

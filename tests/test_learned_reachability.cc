@@ -160,3 +160,34 @@ TEST(ShippedReachability, RanksOfferedGraspsAsTheIkScoreDoes) {
 
 }  // namespace
 }  // namespace handover
+
+namespace handover {
+namespace {
+
+// Held-out poses have no training pose beside them: the split is by region, with a gap.
+TEST(ReachabilityDataset, NoTrainingPoseWithinTheGapOfAHeldOutOneAndSeeded) {
+  ReachabilityDatasetOptions o;
+  o.workspace_poses = 400;
+  o.ik_seeds = 3;
+  const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenesDir()));
+  const std::vector<ReachabilitySample> data = makeReachabilityDataset(o, chain, {});
+  int held_out = 0, train = 0;
+  for (const ReachabilitySample& a : data) {
+    if (a.split == DataSplit::train) {
+      ++train;
+      continue;
+    }
+    ++held_out;
+    for (const ReachabilitySample& b : data)
+      if (b.split == DataSplit::train) {
+        ASSERT_GE((a.T_base_tcp.translation() - b.T_base_tcp.translation()).norm(), o.train_gap_m);
+      }
+  }
+  EXPECT_GT(held_out, 20);
+  EXPECT_GT(train, 150);
+  EXPECT_LT(data.size(), 400u) << "training poses beside held-out ones were dropped";
+  EXPECT_EQ(reachabilityCsv(makeReachabilityDataset(o, chain, {})), reachabilityCsv(data)) << "seeded";
+}
+
+}  // namespace
+}  // namespace handover

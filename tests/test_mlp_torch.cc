@@ -37,11 +37,13 @@ MlpTraining quick(std::uint64_t seed) {
 TEST(MlpTorch, TheProjectsInferenceEqualsLibtorchsTo1e5) {
   torch::set_num_threads(1);
   const Data train = data(2000, 1), test = data(500, 2);
-  const Mlp net = trainMlp("reachability", "rpy", train.x, train.y, test.x, test.y, quick(1));
+  TorchCheck check{&test.x, {}};
+  const Mlp net = trainMlp("reachability", "rpy", train.x, train.y, test.x, test.y, quick(1), {}, &check);
   Mlp::Vector ours;
   std::vector<Mlp::Matrix> work;
   net.forward(test.x, ours, work);
-  const std::vector<float> theirs = torchOutputs(net, test.x);
+  const std::vector<float>& theirs = check.outputs;  // the trained module itself, not a copy of the export
+  ASSERT_EQ(torchOutputs(net, test.x).size(), 500u);
   ASSERT_EQ(theirs.size(), 500u);
   double worst = 0;
   for (int i = 0; i < 500; ++i) worst = std::max(worst, std::abs(double(ours[i]) - theirs[i]));

@@ -102,6 +102,7 @@ TEST_F(SweepCli, MalformedSpecsExit2NamingTheKey) {
                         Case{head + "grid: {mppi: [200]}\n", "grid.mppi: a section"},
                         Case{head + "grid: {mppi.particles: [0]}\n", "mppi.particles=0): mppi.particles: value 0 outside"},
                         Case{head + "grid: {mppi.particles: [fast]}\n", "mppi.particles"},
+                        Case{head + "grid: {costs.straight_line.weight: [30, 30.0]}\n", "grid: grid points 0 and 1 are the same configuration"},
                         Case{"scenarios: [nope]\nmethods: [mpc]\nseeds: 1\ngrid: {mppi.particles: [200]}\n", "scenarios[0]: no scenario 'nope'"},
                         Case{"scenarios: [{suite: nope}]\nmethods: [mpc]\nseeds: 1\ngrid: {mppi.particles: [200]}\n", "scenarios[0].suite: unknown suite"},
                         Case{"scenarios: [location_banana_center_end]\nmethods: [mpcc]\nseeds: 1\ngrid: {mppi.particles: [200]}\n", "mpcc"},

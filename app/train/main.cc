@@ -4,9 +4,12 @@
 #include <CLI/CLI.hpp>
 #include <torch/torch.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -15,6 +18,8 @@
 #include "benchmarks/harness/rank_metrics.h"
 #include "benchmarks/harness/reachability_dataset.h"
 #include "benchmarks/harness/suite.h"
+#include "benchmarks/harness/yardstick_scene.h"
+#include "controller/learned/learned_reachability.h"
 #include "controller/common/input_error.h"
 #include "controller/common/scenes_dir.h"
 #include "controller/common/write_file.h"
@@ -35,6 +40,27 @@ Mlp::Matrix features(const std::string& encoding, const std::vector<const Reacha
   Mlp::Matrix x(poseFeatureCount(encoding), s.size());
   for (size_t i = 0; i < s.size(); ++i) poseFeatures(encoding, s[i]->T_base_tcp, x.col(i).data());
   return x;
+}
+
+// Scoring 100 grasp poses in one batch, in yardstick steps measured alternately with it (the VM's speed
+// drifts): the median over 20 rounds of 200 batches and 2000 steps each.
+double hundredGraspsInSteps(const Mlp& net, const std::vector<const ReachabilitySample*>& poses_from) {
+  const LearnedReachability model(net);
+  std::vector<Pose> poses;
+  for (size_t i = 0; i < 100 && i < poses_from.size(); ++i) poses.push_back(poses_from[i]->T_base_tcp);
+  std::vector<double> scores, ratios;
+  YardstickScene scene;
+  using Clock = std::chrono::steady_clock;
+  for (int round = 0; round < 20; ++round) {
+    const auto a = Clock::now();
+    for (int i = 0; i < 200; ++i) model.scoreBatch(poses, scores);
+    const auto b = Clock::now();
+    for (int i = 0; i < 2000; ++i) scene.step();
+    const auto c = Clock::now();
+    ratios.push_back((std::chrono::duration<double>(b - a).count() / 200) / (std::chrono::duration<double>(c - b).count() / 2000));
+  }
+  std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
+  return ratios[ratios.size() / 2];
 }
 
 Mlp::Vector labels(const std::vector<const ReachabilitySample*>& s) {
@@ -61,7 +87,7 @@ int trainReachability(const ReachabilityOptions& o) {
   nlohmann::json metrics;
   metrics["samples"] = {{"train", split[0].size()}, {"validation", split[1].size()}, {"test", split[2].size()}};
   metrics["options"] = {{"workspace_poses", o.data.workspace_poses}, {"perturbations_per_grasp", o.data.perturbations_per_grasp},
-                        {"ik_seeds", o.data.ik_seeds}, {"cell_m", o.data.cell_m}, {"seed", o.data.seed},
+                        {"ik_seeds", o.data.ik_seeds}, {"cell_m", o.data.cell_m}, {"train_gap_m", o.data.train_gap_m}, {"seed", o.data.seed},
                         {"epochs", o.training.epochs}, {"batch", o.training.batch}, {"learning_rate", o.training.learning_rate}};
   // The paper's network, the same on a continuous rotation encoding, and a smaller one for speed.
   struct Variant {
@@ -71,22 +97,25 @@ int trainReachability(const ReachabilityOptions& o) {
   const std::vector<Variant> variants = {{"rpy", "rpy", {64, 64, 64, 64, 64}},
                                          {"rot6d", "rot6d", {64, 64, 64, 64, 64}},
                                          {"rot6d_small", "rot6d", {32, 32, 32}}};
-  std::vector<std::pair<double, size_t>> validation;  // Spearman, weights
+  std::vector<std::pair<double, double>> validation;  // Spearman, 100 grasps in physics steps
   for (const Variant& v : variants) {
     const std::string& encoding = v.encoding;
     MlpTraining training = o.training;
     training.hidden = v.hidden;
     const auto t0 = std::chrono::steady_clock::now();
+    const Mlp::Matrix x_test = features(encoding, split[2]);
+    TorchCheck check{&x_test, {}};
     const Mlp net = trainMlp("reachability", encoding, features(encoding, split[0]), labels(split[0]), features(encoding, split[1]),
                              labels(split[1]), training, [&](int epoch, double train, double val) {
                                if (epoch % 20 == 0 || epoch + 1 == o.training.epochs)
                                  std::fprintf(stderr, "  %s epoch %d: loss %.4f, validation %.4f\n", v.name.c_str(), epoch, train, val);
-                             });
+                             }, &check);
     const double train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     net.save((fs::path(o.out) / ("reachability_" + v.name + ".mlp")).string());
     size_t weights = 0;
     for (const Mlp::Layer& l : net.layers()) weights += l.W.size() + l.b.size();
     nlohmann::json m;
+    m["hundred_grasps_in_physics_steps"] = hundredGraspsInSteps(net, split[2]);
     m["encoding"] = encoding;
     m["hidden"] = v.hidden;
     m["weights"] = weights;
@@ -95,7 +124,7 @@ int trainReachability(const ReachabilityOptions& o) {
       Mlp::Vector y;
       std::vector<Mlp::Matrix> work;
       net.forward(x, y, work);
-      std::vector<double> model(y.data(), y.data() + y.size()), ik, workspace_model, workspace_ik;
+      std::vector<double> model(y.data(), y.data() + y.size()), ik, workspace_model, workspace_ik, grasp_model, grasp_ik;
       std::vector<std::string> group;
       for (size_t i = 0; i < split[k].size(); ++i) {
         ik.push_back(split[k][i]->label);
@@ -103,15 +132,19 @@ int trainReachability(const ReachabilityOptions& o) {
         if (split[k][i]->group.empty()) {
           workspace_model.push_back(model[i]);
           workspace_ik.push_back(ik[i]);
+        } else if (!split[k][i]->perturbed) {
+          grasp_model.push_back(model[i]);
+          grasp_ik.push_back(ik[i]);
         }
       }
       const TopOneAgreement exact = topOneAgreement(group, model, ik), near = topOneAgreement(group, model, ik, 0.01);
       const std::string name = k == 1 ? "validation" : "test";
       m[name] = {{"spearman", spearman(model, ik)}, {"spearman_workspace", spearman(workspace_model, workspace_ik)},
+                 {"spearman_offered_grasps", spearman(grasp_model, grasp_ik)},
                  {"top1_groups", exact.groups}, {"top1_exact", exact.rate()}, {"top1_within_0.01", near.rate()}};
       if (k == 2) {
-        // The project's inference against libtorch's on the held-out poses.
-        const std::vector<float> torch_out = torchOutputs(net, x);
+        // The project's inference of the exported network against the trained torch module's, held-out poses.
+        const std::vector<float>& torch_out = check.outputs;
         double diff = 0;
         for (size_t i = 0; i < torch_out.size(); ++i) diff = std::max(diff, std::abs(double(torch_out[i]) - model[i]));
         m["max_abs_diff_to_libtorch"] = diff;
@@ -119,28 +152,28 @@ int trainReachability(const ReachabilityOptions& o) {
     }
     m["train_seconds"] = train_s;
     metrics[v.name] = m;
-    validation.push_back({m["validation"]["spearman"].get<double>(), weights});
-    std::fprintf(stderr, "reachability %s: test Spearman %.3f (workspace %.3f), top-1 %d/%d exact, %.2f within 0.01; %.0f s\n",
-                 v.name.c_str(), m["test"]["spearman"].get<double>(), m["test"]["spearman_workspace"].get<double>(),
+    validation.push_back({m["validation"]["spearman_offered_grasps"].get<double>(), m["hundred_grasps_in_physics_steps"].get<double>()});
+    std::fprintf(stderr, "reachability %s: 100 grasps in %.2f physics steps; validation Spearman on offered grasps %.3f; test Spearman %.3f (workspace %.3f), top-1 %d/%d exact, %.2f within 0.01; %.0f s\n",
+                 v.name.c_str(), m["hundred_grasps_in_physics_steps"].get<double>(), m["validation"]["spearman_offered_grasps"].get<double>(), m["test"]["spearman"].get<double>(), m["test"]["spearman_workspace"].get<double>(),
                  static_cast<int>(std::lround(m["test"]["top1_exact"].get<double>() * m["test"]["top1_groups"].get<int>())),
                  m["test"]["top1_groups"].get<int>(), m["test"]["top1_within_0.01"].get<double>(), train_s);
   }
-  // Shipped: the smallest network within 0.01 of the best validation Spearman (the test split decides nothing).
-  double top = -2;
-  for (const auto& [rho, w] : validation) top = std::max(top, rho);
+  // Shipped: the best validation Spearman on the offered grasps, the sets the -R methods choose from (over
+  // the workspace poses a small network ranks nearly as well, within a grasp set it does not); the speed is
+  // recorded, not chosen by (it would make the choice depend on the machine's load); the test split decides nothing.
   size_t chosen = 0;
-  for (size_t i = 0; i < variants.size(); ++i)
-    if (validation[i].first >= top - 0.01 && (validation[chosen].first < top - 0.01 || validation[i].second < validation[chosen].second))
-      chosen = i;
+  for (size_t i = 1; i < variants.size(); ++i)
+    if (validation[i].first > validation[chosen].first) chosen = i;
   const std::string best = variants[chosen].name;
   metrics["chosen"] = best;
-  metrics["chosen_by"] = "the fewest weights within 0.01 of the best validation Spearman";
+  metrics["chosen_by"] = "the best validation Spearman on the offered grasps";
   writeWhole(fs::path(o.out) / "reachability_metrics.json", metrics.dump(2) + "\n");
   if (o.install) {
-    fs::create_directories(fs::path(scenes) / "models");
-    fs::copy_file(fs::path(o.out) / ("reachability_" + best + ".mlp"), fs::path(scenes) / "models" / "reachability.mlp",
-                  fs::copy_options::overwrite_existing);
-    writeWhole(fs::path(scenes) / "models" / "reachability_metrics.json", metrics.dump(2) + "\n");
+    // The model and its metrics replaced together, each whole (write_file.h).
+    std::ifstream in(fs::path(o.out) / ("reachability_" + best + ".mlp"), std::ios::binary);
+    const std::string model((std::istreambuf_iterator<char>(in)), {});
+    writeWholeSet({{fs::path(scenes) / "models" / "reachability.mlp", model},
+                   {fs::path(scenes) / "models" / "reachability_metrics.json", metrics.dump(2) + "\n"}});
     std::fprintf(stderr, "reachability: installed the %s model as %s/models/reachability.mlp\n", best.c_str(), scenes.c_str());
   }
   std::cout << "reachability: " << o.out << "/reachability_{rpy,rot6d,rot6d_small}.mlp, reachability_metrics.json, "
@@ -180,6 +213,9 @@ int main(int argc, char** argv) {
     std::cerr << "handover train: " << e.what() << "\n";
     return 2;
   } catch (const OutputError& e) {
+    std::cerr << "handover train: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {  // libtorch's errors, the file system's
     std::cerr << "handover train: " << e.what() << "\n";
     return 3;
   }

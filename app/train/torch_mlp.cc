@@ -44,7 +44,7 @@ std::vector<Mlp::Layer> layersOf(torch::nn::Sequential& net) {
 
 Mlp trainMlp(const std::string& kind, const std::string& encoding, const Mlp::Matrix& x_train, const Mlp::Vector& y_train,
              const Mlp::Matrix& x_val, const Mlp::Vector& y_val, const MlpTraining& o,
-             const std::function<void(int, double, double)>& progress) {
+             const std::function<void(int, double, double)>& progress, TorchCheck* check) {
   torch::manual_seed(o.seed);
   const Mlp::Vector mean = x_train.rowwise().mean();
   Mlp::Vector stdv = ((x_train.colwise() - mean).array().square().rowwise().mean()).sqrt().matrix();
@@ -83,6 +83,12 @@ Mlp trainMlp(const std::string& kind, const std::string& encoding, const Mlp::Ma
       const double val = Xv.size(0) ? torch::mse_loss(net->forward(Xv), Yv).item<double>() : NAN;
       progress(epoch, loss_sum / std::max<int64_t>(1, seen), val);
     }
+  }
+  if (check && check->x) {
+    torch::NoGradGuard no_grad;
+    net->eval();
+    const torch::Tensor out = (net->forward(standard(*check->x)) * y_std + y_mean).contiguous();
+    check->outputs.assign(out.data_ptr<float>(), out.data_ptr<float>() + out.numel());
   }
   return Mlp(kind, encoding, layersOf(net), mean, stdv, y_mean, y_std);
 }

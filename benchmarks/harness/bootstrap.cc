@@ -8,21 +8,20 @@ namespace handover {
 namespace {
 
 SuiteFigures pool(const std::vector<ConfigurationSample>& c, const std::vector<int>& draw) {
-  int episodes = 0, successes = 0, times = 0;
+  int episodes = 0, successes = 0, approach_n = 0, total_n = 0;
   double approach = 0, total = 0;
   for (int i : draw) {
     episodes += c[i].episodes;
     successes += c[i].successes;
     for (double v : c[i].approach_s) approach += v;
     for (double v : c[i].total_s) total += v;
-    times += static_cast<int>(c[i].approach_s.size());
+    approach_n += static_cast<int>(c[i].approach_s.size());
+    total_n += static_cast<int>(c[i].total_s.size());  // fewer where a success has no total time
   }
   SuiteFigures p;
   if (episodes > 0) p.success_rate = static_cast<double>(successes) / episodes;
-  if (times > 0) {
-    p.approach_mean_s = approach / times;
-    p.total_mean_s = total / times;
-  }
+  if (approach_n > 0) p.approach_mean_s = approach / approach_n;
+  if (total_n > 0) p.total_mean_s = total / total_n;
   return p;
 }
 

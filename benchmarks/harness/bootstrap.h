@@ -13,7 +13,7 @@ namespace handover {
 // One configuration's episodes of one method.
 struct ConfigurationSample {
   int episodes = 0, successes = 0;
-  std::vector<double> approach_s, total_s;  // of the successful episodes
+  std::vector<double> approach_s, total_s;  // of the successful episodes that have them
 };
 
 struct Interval {

@@ -1,6 +1,8 @@
 #include "benchmarks/harness/episode_config.h"
 
 #include "controller/common/fingerprint.h"
+#include "controller/common/scenes_dir.h"
+#include "controller/learned/learned_reachability.h"
 
 namespace handover {
 
@@ -43,6 +45,16 @@ void fields(ConfigFields& f, EpisodeConfig& c) {
 
 EpisodeConfig loadEpisodeConfig(const std::string& path) { return loadConfigFile<EpisodeConfig>(path); }
 
-std::string configFingerprint(const EpisodeConfig& c) { return fingerprintHex(fnv1a(configToYamlText(c))); }
+std::string configFingerprint(const EpisodeConfig& c) {
+  std::uint64_t h = fnv1a(configToYamlText(c));
+  // The learned model is part of what an episode was run with: a retrained one makes other episodes. Loading
+  // it here also refuses a bad model file before any episode runs.
+  if (c.pipeline.selection.reachability == "learned") {
+    const std::string path = shippedReachabilityModel(scenesDir());
+    LearnedReachability::load(path);
+    h = fnv1a(YamlReader::readText(path), h);
+  }
+  return fingerprintHex(h);
+}
 
 }  // namespace handover

@@ -56,7 +56,8 @@ double effectiveTimeLimit(const EpisodeConfig& c);
 
 // InputError naming the file and the key path for an unknown key, a wrong type or a value out of range.
 EpisodeConfig loadEpisodeConfig(const std::string& path);
-// Of every key's value (configToYamlText), so a file that sets a key to its default changes nothing.
+// Of every key's value (configToYamlText), so a file that sets a key to its default changes nothing; with
+// selection.reachability learned, of the model file's bytes too (InputError if it is missing or malformed).
 std::string configFingerprint(const EpisodeConfig& c);
 
 }  // namespace handover

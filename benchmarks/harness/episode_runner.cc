@@ -285,7 +285,8 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   const TaskTimes& times = task.times();
   if (result.success) {
     result.approach_time_s = times.closing_started - t0;
-    result.total_time_s = times.retreat_done - t0;
+    // Under HandoverSim's protocol a success can come before the retreat ends: no total time then.
+    if (times.retreat_done >= 0) result.total_time_s = times.retreat_done - t0;
   }
   result.grasp_attempts = task.graspAttempts();
   result.tcp_speed = motion.speed();

@@ -18,14 +18,18 @@ std::string fixed(double v, int digits) {
 }  // namespace
 
 std::string handoverSimSection(const std::vector<std::string>& methods,
-                               const std::map<std::string, std::vector<const nlohmann::json*>>& episodes) {
-  std::string md = "\n## HandoverSim's protocol\n\nSuccess: the released object held by both fingers within 0.15 m of the "
-                   "goal for 0.1 s; failures: hand contact at any force, object drop, timeout at 13 s. Times over the "
+                               const std::map<std::string, std::vector<const nlohmann::json*>>& episodes,
+                               const HandoverSimConfig& rules) {
+  std::string md = std::string("\n## HandoverSim's protocol\n\nSuccess: the released object held by both fingers within ") +
+                   fixed(rules.goal_radius_m, 2) + " m of the goal for " + fixed(rules.goal_hold_s, 2) +
+                   " s; failures: hand contact at any force, object drop, timeout at " + fixed(rules.time_limit_s, 1) +
+                   " s. Times over the "
                    "successful episodes: execution (simulated, from the episode's start), planning (the robot's "
-                   "wall-clock compute: perception, task, motion), total = both.\n\n"
+                   "wall-clock compute: perception, task, motion), total = both.\n\n" +
+                   std::string(
                    "| method | success | execution (s) | planning (s) | total (s) | hand contact | object drop | timeout |\n"
                    "|---|---|---|---|---|---|---|---|\n"
-                   "| Yang et al. 2021, HandoverSim s0 (published) | 64.6% | 4.86 | 0.04 | 4.90 | | | |\n";
+                   "| Yang et al. 2021, HandoverSim s0 (published) | 64.6% | 4.86 | 0.04 | 4.90 | | | |\n");
   for (const std::string& m : methods) {
     const auto it = episodes.find(m);
     if (it == episodes.end() || it->second.empty()) continue;

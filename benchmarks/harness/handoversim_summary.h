@@ -7,10 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "benchmarks/harness/episode_config.h"
+
 namespace handover {
 
 // Episodes (their JSON, episode_json.h) per method, and the methods' order: summary.md's section.
+// The rules' figures are the configuration's.
 std::string handoverSimSection(const std::vector<std::string>& methods,
-                               const std::map<std::string, std::vector<const nlohmann::json*>>& episodes);
+                               const std::map<std::string, std::vector<const nlohmann::json*>>& episodes,
+                               const HandoverSimConfig& rules = {});
 
 }  // namespace handover

@@ -1,6 +1,9 @@
 #include "benchmarks/harness/reachability_dataset.h"
 
+#include <algorithm>
+#include <array>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <random>
@@ -83,6 +86,31 @@ std::vector<ReachabilitySample> makeReachabilityDataset(const ReachabilityDatase
       samples.push_back({g.T_base_tcp, 0, split, sc.name, false});
       for (int k = 0; k < o.perturbations_per_grasp; ++k) samples.push_back({perturbed(g.T_base_tcp, rng), 0, split, sc.name, true});
     }
+  }
+  // No training position within the gap of a held-out one (a voxel hash of the held-out positions).
+  if (o.train_gap_m > 0) {
+    std::map<std::array<long, 3>, std::vector<Eigen::Vector3d>> held_out;
+    auto voxel = [&](const Eigen::Vector3d& p) {
+      return std::array<long, 3>{static_cast<long>(std::floor(p.x() / o.train_gap_m)), static_cast<long>(std::floor(p.y() / o.train_gap_m)),
+                                 static_cast<long>(std::floor(p.z() / o.train_gap_m))};
+    };
+    for (const ReachabilitySample& s : samples)
+      if (s.split != DataSplit::train) held_out[voxel(s.T_base_tcp.translation())].push_back(s.T_base_tcp.translation());
+    auto near = [&](const Eigen::Vector3d& p) {
+      const std::array<long, 3> v = voxel(p);
+      for (long dx = -1; dx <= 1; ++dx)
+        for (long dy = -1; dy <= 1; ++dy)
+          for (long dz = -1; dz <= 1; ++dz) {
+            const auto it = held_out.find({v[0] + dx, v[1] + dy, v[2] + dz});
+            if (it == held_out.end()) continue;
+            for (const Eigen::Vector3d& q : it->second)
+              if ((q - p).norm() < o.train_gap_m) return true;
+          }
+      return false;
+    };
+    samples.erase(std::remove_if(samples.begin(), samples.end(),
+                                 [&](const ReachabilitySample& s) { return s.split == DataSplit::train && near(s.T_base_tcp.translation()); }),
+                  samples.end());
   }
   // Labels, in parallel; each sample's label depends only on its pose.
   const IkReachability ik(chain, reachabilityLabelSeeds(chain, o.ik_seeds, o.seed));

@@ -4,7 +4,8 @@
 // (IkReachability over many seeds: the best joint-limit weighted manipulability over the arm's redundancy,
 // minus the pose distance where no IK solution exists). Split by region: the workspace is cut into cells
 // and each cell is train, validation or test as a whole (a seeded hash), so a held-out pose has no
-// training pose beside it; a scenario's grasps go with the cell of their centroid. Seeded: the same
+// training pose beside it (training poses within train_gap_m of a held-out one, across a cell border or
+// beside a scenario's grasps, are dropped); a scenario's grasps go with the cell of their centroid. Seeded: the same
 // options give the same samples, whatever the number of jobs.
 #include <cstdint>
 #include <string>
@@ -32,6 +33,7 @@ struct ReachabilityDatasetOptions {
   int perturbations_per_grasp = 4;   // within 4 cm and 20 degrees of each offered grasp
   int ik_seeds = 16;                 // defaultIkSeeds and random configurations, drawn once
   double cell_m = 0.15;              // the split's cells
+  double train_gap_m = 0.05;         // no training position this near a validation or test position
   double validation_fraction = 0.15, test_fraction = 0.15;
   std::uint64_t seed = 1;
   int jobs = 1;

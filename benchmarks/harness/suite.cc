@@ -89,8 +89,9 @@ struct Aggregate {
         peak_force_n = std::max(peak_force_n, c["peak_force_n"].get<double>());
     if (r["success"].get<bool>()) {
       ++successes;
-      approach.push_back(numberOrNan(r["approach_time_s"]));
-      total.push_back(numberOrNan(r["total_time_s"]));
+      // A HandoverSim success can end before the paper's total time is defined (null).
+      if (const double a = numberOrNan(r["approach_time_s"]); std::isfinite(a)) approach.push_back(a);
+      if (const double t = numberOrNan(r["total_time_s"]); std::isfinite(t)) total.push_back(t);
     } else {
       ++failures[!feasible ? "infeasible" : r["failure"].is_string() ? r["failure"].get<std::string>() : "unknown"];
     }
@@ -110,8 +111,8 @@ ConfigurationSample sample(const Config& c) {
     ++s.episodes;
     if (!r["success"].get<bool>()) continue;
     ++s.successes;
-    s.approach_s.push_back(numberOrNan(r["approach_time_s"]));
-    s.total_s.push_back(numberOrNan(r["total_time_s"]));
+    if (const double a = numberOrNan(r["approach_time_s"]); std::isfinite(a)) s.approach_s.push_back(a);
+    if (const double t = numberOrNan(r["total_time_s"]); std::isfinite(t)) s.total_s.push_back(t);
   }
   return s;
 }
@@ -151,7 +152,7 @@ void writeComparison(const SuiteOptions& o, const std::map<std::string, std::vec
   writeWhole(fs::path(o.out) / "comparison.csv", csv);
 }
 
-void writeSummaries(const SuiteOptions& o, const std::vector<Config>& configs) {
+void writeSummaries(const SuiteOptions& o, const std::vector<Config>& configs, const EpisodeConfig& config) {
   std::map<std::string, Aggregate> by_method;
   std::map<std::string, std::vector<ConfigurationSample>> samples;  // per method, in scenario order
   std::string per_config = "scenario,method,trials,successes,success_rate,approach_time_mean_s,approach_time_std_s,"
@@ -215,7 +216,7 @@ void writeSummaries(const SuiteOptions& o, const std::vector<Config>& configs) {
   for (const Config& c : configs)
     for (const auto& r : c.results)
       if (r["protocol"] == "handoversim") handoversim[c.method].push_back(&r);
-  if (!handoversim.empty()) md += handoverSimSection(o.methods, handoversim);
+  if (!handoversim.empty()) md += handoverSimSection(o.methods, handoversim, config.handoversim);
   writeWhole(fs::path(o.out) / "summary.csv", csv);
   writeWhole(fs::path(o.out) / "summary.md", md);
   writeWhole(fs::path(o.out) / "configurations.csv", per_config);
@@ -375,7 +376,7 @@ SuiteReport runSuite(const SuiteOptions& options, const EpisodeConfig& config) {
   if (o.progress) line.finish();
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
-  writeSummaries(o, configs);
+  writeSummaries(o, configs, config);
   return report;
 }
 

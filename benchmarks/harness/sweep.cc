@@ -79,6 +79,26 @@ void parseShard(const std::string& text, int& index, int& count) {
   if (count < 1 || index < 1 || index > count) throw InputError("--shard", text, "expected 1 <= I <= N in I/N");
 }
 
+void checkSweepDistinct(const SweepSpec& spec) {
+  // Episodes are filed by scenario name and configuration: two of either would be one episode run twice.
+  std::vector<std::string> names;
+  for (const std::string& f : spec.scenario_files) {
+    const std::string name = std::filesystem::path(f).stem().string();
+    for (size_t j = 0; j < names.size(); ++j)
+      if (names[j] == name)
+        throw InputError(spec.path, "scenarios", "two scenarios named '" + name + "': " + spec.scenario_files[j] + " and " + f);
+    names.push_back(name);
+  }
+  std::vector<std::string> fingerprints;
+  for (size_t i = 0; i < spec.points.size(); ++i) {
+    fingerprints.push_back(configFingerprint(spec.points[i].config));
+    for (size_t j = 0; j < i; ++j)
+      if (fingerprints[j] == fingerprints[i])
+        throw InputError(spec.path, "grid", "grid points " + std::to_string(j) + " and " + std::to_string(i) +
+                                                " are the same configuration (a value repeated, or one the command line overrides)");
+  }
+}
+
 SweepReport runSweep(const SweepSpec& spec, const SweepOptions& o) {
   const std::string scenes = scenesDir();
   std::vector<Scenario> scenarios;
@@ -87,6 +107,7 @@ SweepReport runSweep(const SweepSpec& spec, const SweepOptions& o) {
     for (const GridPoint& p : spec.points) scenarios.back().checkTimesWithin(effectiveTimeLimit(p.config));
     checkScenarioClearOfRobot(scenarios.back());
   }
+  checkSweepDistinct(spec);
   std::vector<std::string> fingerprints;
   for (const GridPoint& p : spec.points) fingerprints.push_back(configFingerprint(p.config));
 

@@ -32,6 +32,10 @@ struct SweepReport {
 // InputError for a folder holding another configuration's episodes, or (merge) a missing episode.
 SweepReport runSweep(const SweepSpec& spec, const SweepOptions& options);
 
+// InputError naming the spec if two scenarios share a name or two grid points a configuration (their
+// episodes would be one file); runSweep checks it too.
+void checkSweepDistinct(const SweepSpec& spec);
+
 // "I/N" with 1 <= I <= N; UsageError-free: InputError naming --shard.
 void parseShard(const std::string& text, int& index, int& count);
 

@@ -1,5 +1,9 @@
 #include "controller/common/write_file.h"
 
+#include <atomic>
+#include <thread>
+#include <functional>
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -99,7 +103,11 @@ void checkWritableDir(const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
     throw OutputError("cannot write to " + dir.string() + ": " + (ec ? ec.message() : std::string("not a folder")));
-  const std::filesystem::path probe = dir / ".handover_write_probe";
+  // Named per process and thread: the shards of a sweep start together in one folder.
+  static std::atomic<unsigned> count{0};
+  const std::filesystem::path probe = dir / (".handover_write_probe." + std::to_string(::getpid()) + "." +
+                                             std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id())) + "." +
+                                             std::to_string(count++));
   writeWhole(probe, "");
   std::filesystem::remove(probe, ec);
 }

@@ -5,9 +5,11 @@
 # episodes (runs nothing; fails if one is missing), then the sweep report if Debian's matplotlib is there.
 set -euo pipefail
 : "${HANDOVER:?}" "${SPEC:?}" "${OUT:?}" "${REPORT:?}"
+rm -f "$OUT/sweep.merged"
 "$HANDOVER" sweep --spec "$SPEC" --out "$OUT" --merge --quiet
 if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
   /usr/bin/python3 "$REPORT" "$OUT"
 else
   echo "merge.sbatch: no python3-matplotlib on this node: run scripts/sweep_report.py $OUT where it is" >&2
 fi
+touch "$OUT/sweep.merged"  # what submit_sweep.sh --wait looks for: the merge and its report both done

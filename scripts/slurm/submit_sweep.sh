@@ -21,7 +21,7 @@ handover=${HANDOVER:-$here/build/bin/handover}
 # Check the spec here, before anything is queued: a malformed one exits 2 naming the key.
 "$handover" sweep --spec "$spec" --out "$out" --dry-run
 mkdir -p "$out/slurm"
-rm -f "$out/sweep.csv"  # the merge writes it anew: its presence at the end says the merge succeeded
+rm -f "$out/sweep.csv" "$out/sweep.merged"  # the merge writes both anew: their presence says it succeeded
 export HANDOVER="$handover" SPEC="$spec" OUT="$out" SHARDS="$shards" REPORT="$here/scripts/sweep_report.py"
 array=$(sbatch --parsable --array="1-$shards" --output="$out/slurm/shard-%a.out" --export=ALL "${extra[@]}" \
   "$here/scripts/slurm/sweep.sbatch")
@@ -31,9 +31,20 @@ merge=$(sbatch --parsable --dependency="afterok:$array" --kill-on-invalid-dep=ye
 merge=${merge%%;*}
 echo "submit_sweep.sh: shards: job array $array (1-$shards); merge: job $merge; logs in $out/slurm/"
 [ "$wait_for" -eq 1 ] || exit 0
-# No accounting daemon is assumed (sacct may not answer): poll the queue until both are gone.
-while squeue -h -j "$array,$merge" 2>/dev/null | grep -q .; do sleep 1; done
-if [ -f "$out/sweep.csv" ]; then
+# No accounting daemon is assumed (sacct may not answer): poll the queue until it answers that both are
+# gone (a query that fails, e.g. a controller busy for a moment, is retried).
+failed=0
+while :; do
+  if queue=$(squeue -h -j "$array,$merge" 2>/dev/null); then
+    [ -n "$queue" ] || break
+    failed=0
+  elif [ $((failed += 1)) -ge 120 ]; then
+    echo "submit_sweep.sh: squeue has failed for 2 minutes; the jobs may still run (squeue -j $array,$merge)" >&2
+    exit 1
+  fi
+  sleep 1
+done
+if [ -f "$out/sweep.csv" ] && [ -f "$out/sweep.merged" ]; then
   echo "submit_sweep.sh: merged: $out/sweep.csv"
   exit 0
 fi
