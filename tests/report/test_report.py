@@ -73,6 +73,21 @@ class Bootstrap(unittest.TestCase):
         self.assertEqual(rate, (0.5, 0.5))
         self.assertEqual(approach, (2.0, 2.0))
 
+    def test_a_success_without_a_total_time_leaves_the_total_mean_to_the_others(self):
+        # Under HandoverSim's protocol a success can end before the paper's total time is defined.
+        groups = [[ep(True, 2.0)], [Episode(path="", suite="location", scenario="s", method="m", perception="oracle", seed=1,
+                                            success=True, failure="", approach_s=4.0, total_s=float("nan"), speed_median=0,
+                                            acc_median=0, jerk_median=0, human_contacts=0, version="")]]
+        rate, approach, total = bootstrap.figures(groups)
+        self.assertEqual((rate, approach, total), (1.0, 3.0, 2.0))
+
+    def test_whiskers_are_never_negative(self):
+        from handover_report import figures
+        lo, hi = figures._errors([0.5, 1.0], [(0.6, 0.9), (float("nan"), float("nan"))])
+        self.assertEqual(lo, [0.0, 0])
+        self.assertAlmostEqual(hi[0], 0.4)
+        self.assertEqual(hi[1], 0)
+
     def test_seeded(self):
         groups = [[ep(True, 1.0 + i), ep(i % 2 == 0, 2.0)] for i in range(7)]
         self.assertEqual(bootstrap.intervals(groups, seed=3), bootstrap.intervals(groups, seed=3))
