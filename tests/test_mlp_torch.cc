@@ -43,10 +43,12 @@ TEST(MlpTorch, TheProjectsInferenceEqualsLibtorchsTo1e5) {
   std::vector<Mlp::Matrix> work;
   net.forward(test.x, ours, work);
   const std::vector<float>& theirs = check.outputs;  // the trained module itself, not a copy of the export
-  ASSERT_EQ(torchOutputs(net, test.x).size(), 500u);
+  const std::vector<float> rebuilt = torchOutputs(net, test.x);  // the export run by libtorch: the arithmetic
+  ASSERT_EQ(rebuilt.size(), 500u);
   ASSERT_EQ(theirs.size(), 500u);
   double worst = 0;
-  for (int i = 0; i < 500; ++i) worst = std::max(worst, std::abs(double(ours[i]) - theirs[i]));
+  for (int i = 0; i < 500; ++i)
+    worst = std::max({worst, std::abs(double(ours[i]) - theirs[i]), std::abs(double(ours[i]) - rebuilt[i])});
   EXPECT_LT(worst, 1e-5);
   // And it learned something: better than predicting the mean.
   double err = 0, var = 0;

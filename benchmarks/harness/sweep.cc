@@ -133,17 +133,17 @@ SweepReport runSweep(const SweepSpec& spec, const SweepOptions& o) {
   SweepReport report;
   report.episodes = static_cast<int>(tasks.size());
   std::vector<std::optional<nlohmann::json>> results(tasks.size());
-  std::vector<size_t> todo;
+  std::vector<size_t> pending;
   for (size_t i = 0; i < tasks.size(); ++i) {
     const fs::path p = path(tasks[i]);
     if (fs::exists(p)) results[i] = resumable(p, episodeRequiredKeys(), identity(tasks[i]), o.out);
     if (results[i]) ++report.reused;
-    else todo.push_back(i);
+    else pending.push_back(i);
   }
   if (o.dry_run) return report;
-  if (o.merge && !todo.empty())
-    throw InputError(o.out, path(tasks[todo.front()]).string(),
-                     "missing: " + std::to_string(todo.size()) + " of the sweep's " + std::to_string(tasks.size()) +
+  if (o.merge && !pending.empty())
+    throw InputError(o.out, path(tasks[pending.front()]).string(),
+                     "missing: " + std::to_string(pending.size()) + " of the sweep's " + std::to_string(tasks.size()) +
                          " episodes are not there yet (run the shards first)");
 
   std::mutex mutex;
@@ -154,16 +154,16 @@ SweepReport runSweep(const SweepSpec& spec, const SweepOptions& o) {
   std::vector<std::exception_ptr> errors(std::max(1, o.jobs));
   auto worker = [&](int w) {
     try {
-      for (size_t n; !stop && (n = next++) < todo.size();) {
-        const Task& t = tasks[todo[n]];
+      for (size_t n; !stop && (n = next++) < pending.size();) {
+        const Task& t = tasks[pending[n]];
         const EpisodeResult r = runEpisode(scenarios[t.scenario], t.method, t.seed, spec.points[t.point].config);
         nlohmann::json j = toJson(r);
         writeWhole(path(t), j.dump(2) + "\n");
         std::lock_guard<std::mutex> lock(mutex);
-        results[todo[n]] = std::move(j);
+        results[pending[n]] = std::move(j);
         ++done;
         if (o.progress)
-          line.update(double(done) / todo.size(), "[sweep] " + std::to_string(done) + " of " + std::to_string(todo.size()) +
+          line.update(double(done) / pending.size(), "[sweep] " + std::to_string(done) + " of " + std::to_string(pending.size()) +
                                                       " episodes run (" + std::to_string(report.reused) + " reused)");
       }
     } catch (...) {
@@ -174,7 +174,7 @@ SweepReport runSweep(const SweepSpec& spec, const SweepOptions& o) {
   std::vector<std::thread> threads;
   for (int w = 0; w < std::max(1, o.jobs); ++w) threads.emplace_back(worker, w);
   for (std::thread& t : threads) t.join();
-  if (o.progress && !todo.empty()) line.finish();
+  if (o.progress && !pending.empty()) line.finish();
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
   report.run = done;
