@@ -16,7 +16,7 @@ namespace handover::cli {
 
 namespace {
 struct BenchOptions {
-  std::string suite, out, config, perception, protocol, reachability;
+  std::string suite, out, config, perception, protocol, reachability, contact;
   std::string methods;  // comma-separated; unset: all
   int trials = 0, successes = 0;  // 0: the suite's default
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -44,6 +44,7 @@ Command addBench(CLI::App& app) {
   c->add_option("--protocol", o->protocol, "paper (success once placed) or handoversim (HandoverSim's rules: success held near the goal, 13 s timeout); default: the configuration's; handoversim runs --trials 3 --successes 3 unless given, a fixed number of trials")
       ->check(CLI::IsMember({"paper", "handoversim"}));
   c->add_option("--reachability", o->reachability, "the -R methods' reachability model: ik (solved per grasp) or learned (the shipped MLP); default: the configuration's")->check(CLI::IsMember({"ik", "learned"}));
+  c->add_option("--contact", o->contact, "the Grasp state's contact detector: threshold (the wrist force) or learned (the shipped temporal conv net); default: the configuration's")->check(CLI::IsMember({"threshold", "learned"}));
   c->add_flag("--quiet", o->quiet, "no progress line");
   return [o, methods] {
     SuiteOptions s;
@@ -64,6 +65,7 @@ Command addBench(CLI::App& app) {
     if (!o->perception.empty()) config.perception = o->perception;
     if (!o->protocol.empty()) config.protocol = o->protocol;
     if (!o->reachability.empty()) config.pipeline.selection.reachability = o->reachability;
+    if (!o->contact.empty()) config.pipeline.contact.detector = o->contact;
     // HandoverSim's rate is over every trial: stopping at the third success would bias it upwards.
     const bool fixed_trials = config.protocol == "handoversim";
     s.max_trials = o->trials ? o->trials : (s.suite == "smoke" ? 1 : fixed_trials ? 3 : 5);

@@ -13,7 +13,7 @@ namespace handover::cli {
 
 namespace {
 struct RunOptions {
-  std::string scenario, method, out, record, config, perception, protocol, reachability;
+  std::string scenario, method, out, record, config, perception, protocol, reachability, contact;
   int seed = 1;
 };
 }  // namespace
@@ -34,6 +34,7 @@ Command addRun(CLI::App& app) {
   c->add_option("--protocol", o->protocol, "paper (success once placed) or handoversim (HandoverSim's rules: success held near the goal, 13 s timeout); default: the configuration's")
       ->check(CLI::IsMember({"paper", "handoversim"}));
   c->add_option("--reachability", o->reachability, "the -R methods' reachability model: ik (solved per grasp) or learned (the shipped MLP); default: the configuration's")->check(CLI::IsMember({"ik", "learned"}));
+  c->add_option("--contact", o->contact, "the Grasp state's contact detector: threshold (the wrist force) or learned (the shipped temporal conv net); default: the configuration's")->check(CLI::IsMember({"threshold", "learned"}));
   return [o] {
     const Scenario scenario = loadScenario(o->scenario, scenesDir());
     methodByName(o->method);  // fail before any work
@@ -42,6 +43,7 @@ Command addRun(CLI::App& app) {
     if (!o->perception.empty()) config.perception = o->perception;
     if (!o->protocol.empty()) config.protocol = o->protocol;
     if (!o->reachability.empty()) config.pipeline.selection.reachability = o->reachability;
+    if (!o->contact.empty()) config.pipeline.contact.detector = o->contact;
     EpisodeOptions options;
     // Output folders are checked before the episode is simulated, not after.
     if (!o->record.empty()) {

@@ -18,6 +18,7 @@ Command addBench(CLI::App& app);     // a benchmark suite
 Command addSweep(CLI::App& app);     // a parameter sweep
 Command addVideo(CLI::App& app);     // methods side by side on one scenario
 Command addReachability(CLI::App& app);  // the learned and the IK reachability of poses
+Command addContactEval(CLI::App& app);   // the learned contact detector on a fresh held-out set
 Command addPerceive(CLI::App& app);  // the vision stack on one frame
 Command addConfig(CLI::App& app);    // every configuration key as YAML
 Command addFeasibility(CLI::App& app);  // whether any grasp of a scenario can be reached

@@ -11,7 +11,7 @@ target_include_directories(handover_version PUBLIC ${PROJECT_SOURCE_DIR})
 # The harness: episodes (the multi-rate loop, metrics, episode.json) and suites.
 add_library(handover_harness harness/episode_config.cc harness/episode_json.cc harness/episode_perception.cc harness/grasp_trial.cc harness/perceive.cc harness/perception_suite.cc harness/stored_result.cc harness/yardstick_scene.cc harness/suite_estimate.cc
   harness/episode_runner.cc harness/feasibility.cc
-  harness/motion_metrics.cc harness/progress_line.cc harness/stats.cc harness/bootstrap.cc harness/suite.cc harness/sweep_spec.cc harness/sweep.cc harness/handoversim_summary.cc harness/reachability_dataset.cc harness/rank_metrics.cc)
+  harness/motion_metrics.cc harness/progress_line.cc harness/stats.cc harness/bootstrap.cc harness/suite.cc harness/sweep_spec.cc harness/sweep.cc harness/handoversim_summary.cc harness/reachability_dataset.cc harness/rank_metrics.cc harness/contact_dataset.cc harness/contact_metrics.cc harness/contact_evaluation.cc)
 target_include_directories(handover_harness PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(handover_harness PUBLIC handover_version handover_learned handover_oracle handover_sensors handover_vision handover_sim handover_pipeline handover_frame_io
   nlohmann_json::nlohmann_json)

@@ -120,7 +120,7 @@ TEST(Cli, MalformedScenarioExitsWithCode2NamingFileAndKey) {
 // Every sub-command lists its options and their defaults; `handover` alone and unknown commands exit 2.
 TEST(Cli, EverySubcommandAnswersHelpWithItsOptions) {
   const std::map<std::string, std::vector<std::string>> expected = {
-      {"run", {"--scenario", "--method", "--seed", "=1", "--out", "--record", "--config", "--perception", "{vision,oracle}"}},
+      {"run", {"--scenario", "--method", "--seed", "=1", "--out", "--record", "--config", "--perception", "{vision,oracle}", "--contact", "--reachability"}},
       {"bench", {"--suite", "--out", "--methods", "--trials", "--successes", "--jobs", "--config", "--perception", "--quiet"}},
       {"render", {"--out", "--scenario", "--view", "--width", "=1280", "--height", "=720", "--no-shadows"}},
       {"perceive", {"--scenario", "--out", "--at", "--width", "--height", "--config", "--execute"}},
@@ -129,6 +129,7 @@ TEST(Cli, EverySubcommandAnswersHelpWithItsOptions) {
       {"sweep", {"--spec", "--out", "--jobs", "--shard", "--merge", "--dry-run", "--quiet"}},
       {"video", {"--scenario", "--methods", "--out", "--seed", "--perception", "--config", "--width", "=640", "--height", "--jobs"}},
       {"reachability", {"--poses", "--out"}},
+      {"contact-eval", {"--seed", "=1000", "--samples", "--out", "--model", "--probability", "--windows"}},
       {"fk", {"--q"}},
       {"config", {"--config"}}};
   for (const auto& [command, options] : expected) {
@@ -143,7 +144,7 @@ TEST(Cli, EverySubcommandAnswersHelpWithItsOptions) {
   EXPECT_NE(top.out.find("Exit codes: 0 success, 1 the handover failed"), std::string::npos) << top.out;
   const Result unknown = run("simulate --scenario x");
   EXPECT_EQ(unknown.code, 2);
-  EXPECT_NE(unknown.out.find("unknown command 'simulate' (known: run, bench, sweep, video, render, perceive, reach, feasibility, reachability, fk, config"), std::string::npos)
+  EXPECT_NE(unknown.out.find("unknown command 'simulate' (known: run, bench, sweep, video, render, perceive, reach, feasibility, reachability, contact-eval, fk, config"), std::string::npos)
       << unknown.out;
 }
 

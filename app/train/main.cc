@@ -15,10 +15,13 @@
 #include <thread>
 
 #include "app/train/torch_mlp.h"
+#include "app/train/torch_tcn.h"
+#include "benchmarks/harness/contact_evaluation.h"
 #include "benchmarks/harness/rank_metrics.h"
 #include "benchmarks/harness/reachability_dataset.h"
 #include "benchmarks/harness/suite.h"
 #include "benchmarks/harness/yardstick_scene.h"
+#include "controller/learned/learned_contact.h"
 #include "controller/learned/learned_reachability.h"
 #include "controller/common/input_error.h"
 #include "controller/common/scenes_dir.h"
@@ -181,6 +184,162 @@ int trainReachability(const ReachabilityOptions& o) {
   return 0;
 }
 
+
+struct ContactOptions {
+  std::string out;
+  ContactDatasetOptions data;
+  int validation_samples = 5000, test_samples = 20000;
+  int stride = 4;  // training and validation windows 40 ms apart: four times the trials; the test set has them all
+  std::uint64_t test_seed = 1000;  // `handover contact-eval`'s default: the same held-out set
+  TcnTraining training;
+  double fire_probability = 0.5;
+  bool install = false;
+};
+
+TemporalConvNet::Matrix windowColumns(const ContactDataset& d) {
+  const Eigen::Index rows = d.samples.empty() ? 0 : static_cast<Eigen::Index>(d.samples.front().window.size());
+  TemporalConvNet::Matrix x(rows, static_cast<Eigen::Index>(d.samples.size()));
+  for (size_t i = 0; i < d.samples.size(); ++i)
+    x.col(static_cast<Eigen::Index>(i)) = Eigen::Map<const TemporalConvNet::Vector>(d.samples[i].window.data(), rows);
+  return x;
+}
+
+std::vector<float> windowLabels(const ContactDataset& d) {
+  std::vector<float> y;
+  for (const ContactSample& s : d.samples) y.push_back(s.label ? 1.0f : 0.0f);
+  return y;
+}
+
+// One window through the network (as LearnedContact runs it every sample), in yardstick steps measured
+// alternately with it: the median over 20 rounds.
+double windowInSteps(const TemporalConvNet& net, const TemporalConvNet::Matrix& x) {
+  const TemporalConvNet::Matrix one = x.leftCols(1);
+  TemporalConvNet::Vector logit;
+  std::vector<TemporalConvNet::Matrix> work;
+  YardstickScene scene;
+  std::vector<double> ratios;
+  using Clock = std::chrono::steady_clock;
+  for (int round = 0; round < 20; ++round) {
+    const auto a = Clock::now();
+    for (int i = 0; i < 50; ++i) net.forward(one, logit, work);
+    const auto b = Clock::now();
+    for (int i = 0; i < 1000; ++i) scene.step();
+    const auto c = Clock::now();
+    ratios.push_back((std::chrono::duration<double>(b - a).count() / 50) / (std::chrono::duration<double>(c - b).count() / 1000));
+  }
+  std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
+  return ratios[ratios.size() / 2];
+}
+
+int trainContact(const ContactOptions& o) {
+  namespace fs = std::filesystem;
+  checkWritableDir(o.out);
+  const std::string scenes = scenesDir();
+  const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenes));
+  std::vector<Scenario> scenarios;
+  for (const std::string& f : suiteScenarios("perception", scenes)) scenarios.push_back(loadScenario(f, scenes));
+  auto make = [&](std::uint64_t seed, int samples, int stride, const char* what) {
+    ContactDatasetOptions d = o.data;
+    d.seed = seed;
+    d.stride = stride;
+    d.samples = samples;
+    const auto t0 = std::chrono::steady_clock::now();
+    ContactDataset data = makeContactDataset(d, chain, scenarios);
+    int positives = 0;
+    for (const ContactSample& s : data.samples) positives += s.label;
+    std::fprintf(stderr, "contact: %s set, seed %llu: %zu windows of %zu trials, %.1f%% in contact (%.0f s)\n", what,
+                 static_cast<unsigned long long>(seed), data.samples.size(), data.trials.size(),
+                 100.0 * positives / std::max<size_t>(1, data.samples.size()),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    return data;
+  };
+  const ContactDataset train = make(o.data.seed, o.data.samples, o.stride, "training");
+  const ContactDataset validation = make(o.data.seed + 1, o.validation_samples, o.stride, "validation");
+  const ContactDataset test = make(o.test_seed, o.test_samples, 1, "test");
+  writeWhole(fs::path(o.out) / "contact_dataset.csv", contactDatasetCsv(train));
+  const TemporalConvNet::Matrix x_train = windowColumns(train), x_val = windowColumns(validation), x_test = windowColumns(test);
+
+  nlohmann::json metrics;
+  metrics["options"] = {{"samples", o.data.samples}, {"validation_samples", o.validation_samples}, {"test_samples", o.test_samples},
+                        {"seed", o.data.seed}, {"validation_seed", o.data.seed + 1}, {"test_seed", o.test_seed},
+                        {"window", o.data.window}, {"stride", o.stride}, {"period_s", o.data.period_s}, {"epochs", o.training.epochs},
+                        {"batch", o.training.batch}, {"learning_rate", o.training.learning_rate},
+                        {"fire_probability", o.fire_probability}};
+  // The paper's widths, and a smaller one (its weights in git are 16x fewer bytes).
+  struct Variant {
+    std::string name;
+    TcnShape shape;
+  };
+  TcnShape small;
+  small.encoder = {64, 128};
+  small.temporal_channels = 128;
+  small.head = {64};
+  const std::vector<Variant> variants = {{"paper", TcnShape{}}, {"small", small}};
+  std::vector<double> validation_auroc;
+  std::vector<size_t> sizes;
+  for (const Variant& v : variants) {
+    TcnTraining training = o.training;
+    training.shape = v.shape;
+    const auto t0 = std::chrono::steady_clock::now();
+    TcnCheck check{&x_test, {}};
+    int kept_epoch = -1;
+    const TemporalConvNet net = trainTcn(x_train, windowLabels(train), x_val, windowLabels(validation), o.data.window, o.data.period_s,
+                                         training, [&](int epoch, double loss, double val) {
+                                           if (epoch % 5 == 0 || epoch + 1 == training.epochs)
+                                             std::fprintf(stderr, "  %s epoch %d: loss %.4f, validation %.4f\n", v.name.c_str(), epoch, loss, val);
+                                         }, &check, &kept_epoch);
+    const double train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    net.save((fs::path(o.out) / ("contact_" + v.name + ".tcn")).string());
+    nlohmann::json m;
+    m["weights"] = net.weightCount();
+    m["encoder"] = v.shape.encoder;
+    m["temporal_channels"] = v.shape.temporal_channels;
+    m["temporal_kernels"] = v.shape.temporal_kernels;
+    m["head"] = v.shape.head;
+    m["train_seconds"] = train_s;
+    m["kept_epoch"] = kept_epoch;
+    m["window_in_physics_steps"] = windowInSteps(net, x_test);
+    m["validation"] = contactEvaluation(validation, contactProbabilities(net, validation), o.fire_probability);
+    const std::vector<double> p_test = contactProbabilities(net, test);
+    m["test"] = contactEvaluation(test, p_test, o.fire_probability);
+    TemporalConvNet::Vector ours;
+    std::vector<TemporalConvNet::Matrix> work;
+    net.forward(x_test, ours, work);
+    double diff = 0;
+    for (size_t i = 0; i < check.logits.size(); ++i) diff = std::max(diff, std::abs(double(check.logits[i]) - ours[static_cast<Eigen::Index>(i)]));
+    m["max_abs_logit_diff_to_libtorch"] = diff;
+    validation_auroc.push_back(m["validation"]["windows"]["auroc"].is_number() ? m["validation"]["windows"]["auroc"].get<double>() : 0.0);
+    sizes.push_back(net.weightCount());
+    const nlohmann::json& t = m["test"];
+    auto num = [](const nlohmann::json& j) { return j.is_number() ? j.get<double>() : NAN; };
+    std::fprintf(stderr, "contact %s: validation AUROC %.4f; test AUROC %.4f, F1 %.3f, accuracy %.3f (all-negative %.3f); latency median %s ms (threshold %s); %.0f s\n",
+                 v.name.c_str(), validation_auroc.back(), num(t["windows"]["auroc"]), num(t["windows"]["at_fire_probability"]["f1"]),
+                 num(t["windows"]["at_fire_probability"]["accuracy"]), num(t["windows"]["at_fire_probability"]["all_negative_accuracy"]),
+                 t["latency"]["learned"]["median_ms"].dump().c_str(), t["latency"]["threshold"]["median_ms"].dump().c_str(), train_s);
+    metrics[v.name] = m;
+  }
+  // Shipped: the smallest network within 0.005 of the best validation AUROC (fixed before any test
+  // result; the weights are committed). The test set decides nothing.
+  double best = 0;
+  for (double a : validation_auroc) best = std::max(best, a);
+  size_t chosen = 0;
+  for (size_t i = 0; i < variants.size(); ++i)
+    if (validation_auroc[i] >= best - 0.005 && (validation_auroc[chosen] < best - 0.005 || sizes[i] < sizes[chosen])) chosen = i;
+  metrics["chosen"] = variants[chosen].name;
+  metrics["chosen_by"] = "the fewest weights within 0.005 of the best validation AUROC";
+  writeWhole(fs::path(o.out) / "contact_metrics.json", metrics.dump(2) + "\n");
+  if (o.install) {
+    std::ifstream in(fs::path(o.out) / ("contact_" + variants[chosen].name + ".tcn"), std::ios::binary);
+    const std::string model((std::istreambuf_iterator<char>(in)), {});
+    writeWholeSet({{fs::path(scenes) / "models" / "contact.tcn", model},
+                   {fs::path(scenes) / "models" / "contact_metrics.json", metrics.dump(2) + "\n"}});
+    std::fprintf(stderr, "contact: installed the %s model as %s/models/contact.tcn\n", variants[chosen].name.c_str(), scenes.c_str());
+  }
+  std::cout << "contact: " << o.out << "/contact_{paper,small}.tcn, contact_metrics.json, contact_dataset.csv; chosen by validation: "
+            << variants[chosen].name << "\n";
+  return 0;
+}
+
 }  // namespace
 }  // namespace handover
 
@@ -200,6 +359,20 @@ int main(int argc, char** argv) {
   reach->add_option("--seed", r->data.seed, "seed of the dataset and the training")->capture_default_str();
   reach->add_option("--jobs", r->data.jobs, "threads labelling the dataset (training runs on one)")->capture_default_str()->check(CLI::Range(1, 256));
   reach->add_flag("--install", r->install, "copy the model chosen by validation to scenes/models/reachability.mlp");
+  auto c = std::make_shared<ContactOptions>();
+  c->data.jobs = r->data.jobs;
+  CLI::App* contact = app.add_subcommand("contact", "The contact dataset (simulated grasp lines, pushes and pulls, labelled by the "
+                                                    "simulator's contacts), the paper's temporal conv net and a smaller one, compared on a held-out set");
+  contact->add_option("--out", c->out, "folder for the dataset, both models and the metrics")->required();
+  contact->add_option("--samples", c->data.samples, "training windows")->capture_default_str()->check(CLI::Range(100, 10000000));
+  contact->add_option("--validation-samples", c->validation_samples, "validation windows")->capture_default_str()->check(CLI::Range(100, 10000000));
+  contact->add_option("--test-samples", c->test_samples, "held-out test windows")->capture_default_str()->check(CLI::Range(100, 10000000));
+  contact->add_option("--test-seed", c->test_seed, "seed of the test set (contact-eval's default)")->capture_default_str();
+  contact->add_option("--stride", c->stride, "keep every n-th window of a training or validation trial")->capture_default_str()->check(CLI::Range(1, 100));
+  contact->add_option("--epochs", c->training.epochs, "training epochs")->capture_default_str()->check(CLI::Range(1, 100000));
+  contact->add_option("--seed", c->data.seed, "seed of the training set (validation: seed + 1) and of the training")->capture_default_str();
+  contact->add_option("--jobs", c->data.jobs, "threads simulating the trials (training runs on one)")->capture_default_str()->check(CLI::Range(1, 256));
+  contact->add_flag("--install", c->install, "copy the model chosen by validation to scenes/models/contact.tcn");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -209,6 +382,8 @@ int main(int argc, char** argv) {
   try {
     r->training.seed = r->data.seed;
     if (reach->parsed()) return trainReachability(*r);
+    c->training.seed = c->data.seed;
+    if (contact->parsed()) return trainContact(*c);
   } catch (const InputError& e) {
     std::cerr << "handover train: " << e.what() << "\n";
     return 2;

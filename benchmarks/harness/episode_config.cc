@@ -2,6 +2,7 @@
 
 #include "controller/common/fingerprint.h"
 #include "controller/common/scenes_dir.h"
+#include "controller/learned/learned_contact.h"
 #include "controller/learned/learned_reachability.h"
 
 namespace handover {
@@ -52,6 +53,11 @@ std::string configFingerprint(const EpisodeConfig& c) {
   if (c.pipeline.selection.reachability == "learned") {
     const std::string path = shippedReachabilityModel(scenesDir());
     LearnedReachability::load(path);
+    h = fnv1a(YamlReader::readText(path), h);
+  }
+  if (c.pipeline.contact.detector == "learned") {
+    const std::string path = shippedContactModel(scenesDir());
+    LearnedContact::loadNet(path);
     h = fnv1a(YamlReader::readText(path), h);
   }
   return fingerprintHex(h);

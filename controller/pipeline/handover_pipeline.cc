@@ -6,6 +6,7 @@
 #include "controller/common/scenes_dir.h"
 #include "controller/common/scoped_timer.h"
 #include "controller/kinematics/inverse_kinematics.h"
+#include "controller/learned/learned_contact.h"
 #include "controller/learned/learned_reachability.h"
 #include "controller/motion/mpc_policy.h"
 #include "controller/motion/reactive_policy.h"
@@ -31,6 +32,12 @@ std::unique_ptr<ReachabilityModel> makeReachability(const GraspSelectionConfig& 
   return std::make_unique<IkReachability>(chain, defaultIkSeeds());
 }
 
+std::unique_ptr<ContactDetector> makeContactDetector(const ContactConfig& c) {
+  if (c.detector == "learned")
+    return std::make_unique<LearnedContact>(LearnedContact::loadNet(shippedContactModel(scenesDir())), c.probability);
+  return std::make_unique<ForceThresholdContact>(c.threshold);
+}
+
 }  // namespace
 
 HandoverPipeline::HandoverPipeline(const PipelineConfig& config, const Method& method, const KinematicChain& chain,
@@ -41,13 +48,13 @@ HandoverPipeline::HandoverPipeline(const PipelineConfig& config, const Method& m
       robot_(robot),
       reachability_(makeReachability(config.selection, method, chain)),
       selector_(config.selection, reachability_.get(), chain.tipPose(pandaHome())),
-      contact_(config.contact) {
+      contact_(makeContactDetector(config.contact)) {
   const Vec7 q_home = pandaHome();
   const IkResult place = solveIk(chain, placePose(config.task.place_position), q_home);
   if (!place.converged) throw InputError("task", "place_position", "not reachable with the TCP pointing down");
   TaskConfig task_config = config.task;
   task_config.goal_set = method.goal_set;
-  task_ = std::make_unique<TaskStateMachine>(task_config, selector_, contact_, gripper, q_home, place.q);
+  task_ = std::make_unique<TaskStateMachine>(task_config, selector_, *contact_, gripper, q_home, place.q);
 
   // The methods differ in their motion: the MPC, RMPflow, or the task-space attractor.
   const double dt = robot.period();

@@ -66,7 +66,7 @@ class HandoverPipeline {
   RobotHardware& robot_;
   std::unique_ptr<ReachabilityModel> reachability_;  // the -R methods' (selection.reachability)
   GraspSelector selector_;
-  ForceThresholdContact contact_;
+  std::unique_ptr<ContactDetector> contact_;  // contact.detector's
   std::unique_ptr<TaskStateMachine> task_;
   std::unique_ptr<Mppi> mppi_;
   std::unique_ptr<MotionPolicy> policy_;

@@ -24,7 +24,7 @@ struct PipelineConfig {
   GraspSelectionConfig selection;
   ReactiveConfig reactive;           // the attractor baseline's motion, and every method's Grasp lines
   RmpflowConfig rmpflow;             // RMPflow's (the rmpflow methods)
-  ForceThresholdConfig contact;
+  ContactConfig contact;            // the Grasp state's contact detector
   HandModelConfig hand;              // the tracked hand as obstacles
 };
 // Sections mppi, costs, proposal, branch_guide, task, selection, reactive, rmpflow, contact, obstacles.

@@ -1,7 +1,9 @@
 #pragma once
 // Detects the human pushing the object into the gripper (or the gripper touching it) from the robot's
-// own signals. The paper learns it (a temporal conv net on F/T and joint signals); the first
-// implementation is a threshold on the wrist force (ForceThresholdContact).
+// own signals. The paper learns it (a temporal conv net on F/T and joint signals: LearnedContact,
+// controller/learned/learned_contact.h); the other is a threshold on the wrist force (ForceThresholdContact).
+#include <string>
+
 #include "controller/common/config_fields.h"
 #include "controller/robot/robot_state.h"
 
@@ -23,6 +25,18 @@ struct ForceThresholdConfig {
 inline void fields(ConfigFields& f, ForceThresholdConfig& c) {
   f.field("force_threshold_n", c.force_threshold_n, 0.01, 1000);
   f.field("consecutive", c.consecutive, 1, 1000);
+}
+
+// The `contact` section: which detector the Grasp state closes on, and each one's parameters.
+struct ContactConfig {
+  std::string detector = "threshold";  // or learned (scenes/models/contact.tcn, `handover train contact`)
+  ForceThresholdConfig threshold;
+  double probability = 0.5;            // learned: fires at this contact probability
+};
+inline void fields(ConfigFields& f, ContactConfig& c) {
+  f.field("detector", c.detector, {"threshold", "learned"});
+  fields(f, c.threshold);
+  f.field("probability", c.probability, 0.01, 0.99);
 }
 
 class ForceThresholdContact final : public ContactDetector {

@@ -240,10 +240,13 @@ rmpflow:
   joint_speed_fraction: 0.5        # of the joints' speed limits, joint goals
   acceleration_fraction: 0.5       # of the joints' acceleration limits
 
-# Contact detection in Grasp: a change of the wrist force since the forward line started.
+# Contact detection in Grasp: closes the gripper before the grasp pose is reached.
 contact:
+  detector: threshold              # threshold (a change of the wrist force since the forward line started) or
+                                   # learned (the paper's net on the last 5 samples: scenes/models/contact.tcn)
   force_threshold_n: 4
   consecutive: 5                   # periods above the threshold before it fires
+  probability: 0.5                 # learned: fires at this contact probability
 
 # The obstacle model built from perception: the tracked hand as a sphere on the palm centre and capsules
 # on the tracked joints (0: that part left out).

@@ -56,7 +56,7 @@ void HandoverMonitor::observe() {
   const mjData* d = world_.data();
   const double dt = m->opt.timestep;
   object_ = {};
-  bool human_contact = false;
+  bool human_contact = false, support_contact = false;
   double human_force = 0;
   std::set<std::string> robot_bodies, human_geoms;
   for (int i = 0; i < d->ncon; ++i) {
@@ -74,6 +74,8 @@ void HandoverMonitor::observe() {
       else if (a == Role::kRobot) object_.robot_other = true;
     } else if (a == Role::kObject && b == Role::kSupport) {
       object_.support = true;
+    } else if (a_robot && b == Role::kSupport) {
+      support_contact = true;
     } else if (a_robot && b == Role::kHuman) {
       human_contact = true;
       mjtNum f[6];
@@ -99,6 +101,7 @@ void HandoverMonitor::observe() {
     e.peak_force_n = std::max(e.peak_force_n, human_force);
   }
   touching_human_ = human_contact;
+  touching_support_ = support_contact;
 
   both_fingers_for_ = object_.left_finger && object_.right_finger ? both_fingers_for_ + dt : 0;
 

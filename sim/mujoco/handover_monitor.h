@@ -28,6 +28,7 @@ class HandoverMonitor {
   double bothFingersDuration() const { return both_fingers_for_; }
   bool robotTouchesObject() const { return object_.left_finger || object_.right_finger || object_.robot_other; }
   bool robotTouchesHuman() const { return touching_human_; }
+  bool robotTouchesSupport() const { return touching_support_; }  // the table or the floor
   bool humanHolding() const;
   bool released() const { return released_; }
   bool dropped() const { return dropped_; }
@@ -43,7 +44,7 @@ class HandoverMonitor {
   std::vector<Role> role_;  // per geom
   int weld_, object_dof_;
   ObjectContacts object_;
-  bool touching_human_ = false, released_ = false, dropped_ = false, held_by_robot_ = false;
+  bool touching_human_ = false, touching_support_ = false, released_ = false, dropped_ = false, held_by_robot_ = false;
   double both_fingers_for_ = 0, unsupported_free_for_ = 0, resting_free_for_ = 0;
   std::vector<HandoverEvent> events_;
   std::vector<ContactEpisode> episodes_;

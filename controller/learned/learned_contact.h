@@ -1,0 +1,39 @@
+#pragma once
+// The paper's learned contact detector: its temporal conv net on the window of the robot's last samples
+// (contact_window.h), run on every new sample; fires while the contact probability is at least the
+// configured one. It needs a full window after being fed again (the Grasp state feeds it only on its line).
+#include <string>
+#include <vector>
+
+#include "controller/learned/contact_window.h"
+#include "controller/learned/temporal_conv_net.h"
+#include "controller/task/contact_detector.h"
+
+namespace handover {
+
+class LearnedContact final : public ContactDetector {
+ public:
+  // InputError naming the file for a missing, malformed, truncated or wrong-shaped model (20 signals).
+  static TemporalConvNet loadNet(const std::string& path);
+  LearnedContact(TemporalConvNet net, double probability);
+
+  // The window is kept: the signals before the line are as much the past as any (a gap clears it).
+  void reset(const RobotState&) override { fired_ = false; }
+  bool update(const RobotState& state) override;
+  double lastProbability() const { return probability_; }
+
+ private:
+  TemporalConvNet net_;
+  ContactWindow window_;
+  double threshold_;
+  double probability_ = 0;
+  bool fired_ = false;
+  TemporalConvNet::Matrix x_;
+  TemporalConvNet::Vector logit_;
+  std::vector<TemporalConvNet::Matrix> work_;
+};
+
+// The shipped model: models/contact.tcn under the scenes folder.
+std::string shippedContactModel(const std::string& scenes_dir);
+
+}  // namespace handover

@@ -1,0 +1,292 @@
+// The learned contact detector: its network file is checked whole, its inference is the network written
+// out by hand, its window samples the robot as the paper's detector; the metrics it is judged by; the
+// simulated dataset is seeded and labelled by the simulator's contacts.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include <unistd.h>
+
+#include "benchmarks/harness/contact_dataset.h"
+#include "benchmarks/harness/contact_metrics.h"
+#include "benchmarks/harness/suite.h"
+#include "controller/common/input_error.h"
+#include "controller/common/scenes_dir.h"
+#include "controller/learned/learned_contact.h"
+#include "sim/mjcf/scene_builder.h"
+
+namespace handover {
+namespace {
+
+namespace fs = std::filesystem;
+using Matrix = TemporalConvNet::Matrix;
+using Vector = TemporalConvNet::Vector;
+
+// The paper's shape, narrow: pointwise 20-16-24, temporal 3 and 3 over 5 steps, pointwise 24-8-1.
+TemporalConvNet randomNet(unsigned seed = 1, int signals = kContactSignals) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> n(0, 0.3f);
+  std::vector<TemporalConvNet::Layer> layers;
+  auto layer = [&](int kernel, int in, int out) {
+    TemporalConvNet::Layer l;
+    l.kernel = kernel;
+    l.W = Matrix::NullaryExpr(out, kernel * in, [&] { return n(rng); });
+    l.b = Vector::NullaryExpr(out, [&] { return n(rng); });
+    layers.push_back(l);
+  };
+  layer(1, signals, 16);
+  layer(1, 16, 24);
+  layer(3, 24, 24);
+  layer(3, 24, 24);
+  layer(1, 24, 8);
+  layer(1, 8, 1);
+  const Vector mean = Vector::NullaryExpr(signals, [&] { return n(rng); });
+  const Vector stdv = Vector::Constant(signals, 0.8f);
+  return TemporalConvNet("contact", 5, 0.01, layers, mean, stdv);
+}
+
+// The network written out by hand, one tap and one step at a time.
+float reference(const TemporalConvNet& net, const Vector& window) {
+  const int c0 = net.signals();
+  std::vector<Vector> steps;
+  for (int t = 0; t < net.window(); ++t)
+    steps.push_back((window.segment(t * c0, c0) - net.inputMean()).cwiseQuotient(net.inputStd()));
+  for (size_t k = 0; k < net.layers().size(); ++k) {
+    const TemporalConvNet::Layer& l = net.layers()[k];
+    const int in = l.inputs();
+    std::vector<Vector> next;
+    for (size_t p = 0; p + l.kernel <= steps.size(); ++p) {
+      Vector z = l.b;
+      for (int j = 0; j < l.kernel; ++j)
+        for (int o = 0; o < l.W.rows(); ++o)
+          for (int c = 0; c < in; ++c) z[o] += l.W(o, j * in + c) * steps[p + j][c];
+      next.push_back(k + 1 < net.layers().size() ? Vector(z.cwiseMax(0.0f)) : z);
+    }
+    steps = next;
+  }
+  EXPECT_EQ(steps.size(), 1u);
+  return steps[0][0];
+}
+
+TEST(TemporalConvNet, ForwardIsTheNetworkWrittenOutForABatch) {
+  const TemporalConvNet net = randomNet();
+  std::mt19937 rng(2);
+  std::normal_distribution<float> n(0, 1);
+  const Matrix x = Matrix::NullaryExpr(5 * kContactSignals, 37, [&] { return n(rng); });
+  Vector logits;
+  std::vector<Matrix> work;
+  net.forward(x, logits, work);
+  ASSERT_EQ(logits.size(), 37);
+  for (int i = 0; i < 37; ++i) EXPECT_NEAR(logits[i], reference(net, x.col(i)), 1e-5) << i;
+  // One window alone gives what it gives in a batch.
+  Vector one;
+  net.forward(x.col(5), one, work);
+  EXPECT_NEAR(one[0], logits[5], 1e-6);
+}
+
+TEST(TemporalConvNet, RefusesLayersThatDoNotEndInOneOutput) {
+  TemporalConvNet::Layer a{1, Matrix::Zero(8, 20), Vector::Zero(8)}, b{3, Matrix::Zero(1, 24), Vector::Zero(1)};
+  // 5 steps through one kernel of 3 leave 3 steps, not one.
+  EXPECT_THROW(TemporalConvNet("contact", 5, 0.01, {a, b}, Vector::Zero(20), Vector::Ones(20)), InputError);
+  TemporalConvNet::Layer c{1, Matrix::Zero(1, 9), Vector::Zero(1)};  // takes 9 channels after 8
+  EXPECT_THROW(TemporalConvNet("contact", 1, 0.01, {a, c}, Vector::Zero(20), Vector::Ones(20)), InputError);
+}
+
+class ContactModelFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ = (fs::temp_directory_path() / ("handover_test_contact_" + std::to_string(::getpid()) + ".tcn")).string();
+    randomNet().save(path_);
+  }
+  void TearDown() override { fs::remove(path_); }
+  std::string bytes() {
+    std::ifstream in(path_, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  void write(const std::string& b) { std::ofstream(path_, std::ios::binary | std::ios::trunc) << b; }
+  void replace(const std::string& from, const std::string& to) {
+    std::string b = bytes();
+    const size_t at = b.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    write(b.replace(at, from.size(), to));
+  }
+  void expectRefused(const std::string& says) {
+    try {
+      LearnedContact::loadNet(path_);
+      ADD_FAILURE() << "loaded; expected: " << says;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path_), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  }
+  std::string path_;
+};
+
+TEST_F(ContactModelFile, RoundTripsBitForBit) {
+  const TemporalConvNet saved = randomNet(), loaded = LearnedContact::loadNet(path_);
+  ASSERT_EQ(loaded.layers().size(), saved.layers().size());
+  for (size_t i = 0; i < saved.layers().size(); ++i) {
+    EXPECT_EQ(loaded.layers()[i].kernel, saved.layers()[i].kernel);
+    EXPECT_EQ(loaded.layers()[i].W, saved.layers()[i].W);
+    EXPECT_EQ(loaded.layers()[i].b, saved.layers()[i].b);
+  }
+  EXPECT_EQ(loaded.window(), 5);
+  EXPECT_DOUBLE_EQ(loaded.period(), 0.01);
+  EXPECT_EQ(loaded.inputMean(), saved.inputMean());
+}
+
+TEST_F(ContactModelFile, MissingTruncatedOrMisshapenIsAClearError) {
+  const std::string whole = bytes();
+  fs::remove(path_);
+  expectRefused("cannot open");
+  write(whole.substr(0, whole.size() - 10));
+  expectRefused("truncated");
+  write(whole + "xxxx");
+  expectRefused("more bytes than the layers need");
+  write(whole.substr(0, whole.find("weights\n")));
+  expectRefused("weights: missing");
+  write(whole);
+  replace("layer temporal 3 24 24\nlayer temporal 3 24 24", "layer temporal 3 24 24\nlayer temporal 2 24 24");
+  expectRefused("not one output");
+  write(whole);
+  replace("layer pointwise 16 24", "layer pointwise 17 24");
+  expectRefused("layer 2: takes 17 channels");
+  write(whole);
+  replace("kind contact", "kind reachability");
+  expectRefused("kind: a 'reachability' model, expected 'contact'");
+  write(whole);
+  replace("period_s 0.01", "period_s -1");
+  expectRefused("period_s");
+  write(whole);
+  replace("handover-tcn 1", "handover-mlp 1");
+  expectRefused("not a handover-tcn model file");
+  // A network trained on other signals than the detector gives.
+  randomNet(1, 19).save(path_);
+  expectRefused("signals: 19 signals, the detector gives 20");
+  // A non-finite weight.
+  randomNet().save(path_);
+  std::string b = bytes();
+  const float inf = INFINITY;
+  b.replace(b.size() - 4, 4, reinterpret_cast<const char*>(&inf), 4);
+  write(b);
+  expectRefused("non-finite weight");
+}
+
+TEST(ContactWindow, SamplesEveryPeriodOldestFirstAndForgetsAfterAGap) {
+  ContactWindow w(5, 0.01);
+  RobotState s;
+  int taken = 0;
+  for (int k = 0; k <= 60; ++k) {  // 1 kHz for 60 ms
+    s.time = 0.001 * k;
+    s.dq[0] = k;
+    taken += w.add(s);
+  }
+  EXPECT_EQ(taken, 7);  // 0, 10, ..., 60 ms
+  ASSERT_TRUE(w.full());
+  std::vector<float> x(5 * kContactSignals);
+  w.copyTo(x.data());
+  for (int t = 0; t < 5; ++t) EXPECT_EQ(x[t * kContactSignals], 20 + 10 * t);  // 20..60 ms, oldest first
+  s.time = 0.2;  // the detector was not fed for 140 ms
+  EXPECT_TRUE(w.add(s));
+  EXPECT_FALSE(w.full());
+}
+
+TEST(LearnedContact, FiresOnAFullWindowWhoseProbabilityReachesTheThreshold) {
+  // logit = 2 (fz - 5): contact above 5 N along z, in every step (only the newest step reaches the output).
+  std::vector<TemporalConvNet::Layer> layers;
+  Matrix W = Matrix::Zero(1, kContactSignals);
+  W(0, 16) = 2;
+  layers.push_back({1, W, Vector::Constant(1, -10)});
+  TemporalConvNet::Layer pick{5, Matrix::Zero(1, 5), Vector::Zero(1)};
+  pick.W(0, 4) = 1;  // the newest step
+  // The first layer's ReLU would clip negative logits: a bias keeps them positive, the last layer removes it.
+  layers[0].b[0] = -10 + 100;
+  pick.b[0] = -100;
+  layers.push_back(pick);
+  TemporalConvNet net("contact", 5, 0.01, layers, Vector::Zero(kContactSignals), Vector::Ones(kContactSignals));
+  LearnedContact detector(net, 0.5);
+  RobotState s;
+  detector.reset(s);
+  int first = -1;
+  for (int k = 0; k < 200; ++k) {
+    s.time = 0.001 * k;
+    s.O_F_ext_hat_K[2] = k < 100 ? 1.0 : 8.0;
+    if (detector.update(s) && first < 0) first = k;
+    if (k == 95) {
+      EXPECT_LT(detector.lastProbability(), 0.01);
+    }
+  }
+  EXPECT_EQ(first, 100) << "the first sample with the force";
+  EXPECT_GT(detector.lastProbability(), 0.99);
+}
+
+TEST(ContactMetrics, AurocCountsAndLatency) {
+  EXPECT_DOUBLE_EQ(auroc({false, false, true, true}, {0.1, 0.2, 0.8, 0.9}), 1.0);
+  EXPECT_DOUBLE_EQ(auroc({false, false, true, true}, {0.9, 0.8, 0.2, 0.1}), 0.0);
+  EXPECT_DOUBLE_EQ(auroc({false, true}, {0.5, 0.5}), 0.5);
+  EXPECT_DOUBLE_EQ(auroc({false, true, false, true}, {0.1, 0.3, 0.35, 0.8}), 0.75);
+  EXPECT_TRUE(std::isnan(auroc({true, true}, {0.1, 0.2})));
+  const BinaryCounts c = countAt({true, true, false, false, false, false, false, false, false, false},
+                                 {0.9, 0.2, 0.7, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1}, 0.5);
+  EXPECT_EQ(c.tp, 1);
+  EXPECT_EQ(c.fn, 1);
+  EXPECT_EQ(c.fp, 1);
+  EXPECT_EQ(c.tn, 7);
+  EXPECT_DOUBLE_EQ(c.accuracy(), 0.8);
+  EXPECT_DOUBLE_EQ(c.allNegativeAccuracy(), 0.8) << "as good as never firing";
+  EXPECT_DOUBLE_EQ(c.f1(), 0.5);
+  const LatencySummary s = summarizeLatency({{0.5, 0.52}, {0.5, 0.56}, {0.5, 0.3}, {0.4, -1}, {-1, -1}, {-1, 0.2}});
+  EXPECT_EQ(s.contacts, 4);
+  EXPECT_EQ(s.detected, 2);
+  EXPECT_EQ(s.false_alarms, 2);
+  EXPECT_EQ(s.misses, 1);
+  EXPECT_EQ(s.quiet, 1);
+  EXPECT_NEAR(s.median_ms, 40, 1e-9);
+}
+
+TEST(ContactDataset, IsSeededWhateverTheJobsAndLabelledBySimulatedContact) {
+  const std::string scenes = scenesDir();
+  const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenes));
+  const std::vector<Scenario> pool{loadScenario(scenes + "/scenarios/location_cracker_box_center_side.yaml", scenes),
+                                   loadScenario(scenes + "/scenarios/location_banana_center_middle.yaml", scenes)};
+  ContactDatasetOptions o;
+  o.samples = 900;
+  o.seed = 5;
+  const ContactDataset one = makeContactDataset(o, chain, pool);
+  o.jobs = 2;
+  const ContactDataset two = makeContactDataset(o, chain, pool);
+  ASSERT_EQ(one.samples.size(), 900u);
+  ASSERT_EQ(two.samples.size(), 900u);
+  int positives = 0;
+  double force_on = 0, force_off = 0;
+  for (size_t i = 0; i < one.samples.size(); ++i) {
+    const ContactSample& a = one.samples[i];
+    ASSERT_EQ(a.window, two.samples[i].window) << i;
+    ASSERT_EQ(a.label, two.samples[i].label) << i;
+    ASSERT_EQ(a.window.size(), 5u * kContactSignals);
+    positives += a.label;
+    // The newest step's external force.
+    const double f = Eigen::Vector3f(a.window[4 * kContactSignals + 14], a.window[4 * kContactSignals + 15], a.window[4 * kContactSignals + 16]).norm();
+    (a.label ? force_on : force_off) += f;
+  }
+  ASSERT_GT(positives, 20);
+  ASSERT_LT(positives, 880);
+  EXPECT_GT(force_on / positives, 2 * force_off / (900 - positives)) << "touching shows in the wrist force";
+  bool onset = false;
+  for (const ContactTrial& t : one.trials) onset = onset || t.onset > 0;
+  EXPECT_TRUE(onset);
+  o.seed = 6;
+  EXPECT_NE(makeContactDataset(o, chain, pool).samples[300].window, one.samples[300].window) << "another seed, other trials";
+}
+
+TEST(ShippedContactModel, LoadsWithThePapersWindow) {
+  const TemporalConvNet net = LearnedContact::loadNet(shippedContactModel(scenesDir()));
+  EXPECT_EQ(net.window(), 5);
+  EXPECT_EQ(net.signals(), kContactSignals);
+}
+
+}  // namespace
+}  // namespace handover
