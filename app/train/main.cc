@@ -39,6 +39,16 @@ struct ReachabilityOptions {
   bool install = false;
 };
 
+// Per pose: what the network's speed scales with.
+int multiplyAdds(const std::string& encoding, const std::vector<int>& hidden) {
+  int in = poseFeatureCount(encoding), n = 0;
+  for (int h : hidden) {
+    n += in * h;
+    in = h;
+  }
+  return n + in;
+}
+
 Mlp::Matrix features(const std::string& encoding, const std::vector<const ReachabilitySample*>& s) {
   Mlp::Matrix x(poseFeatureCount(encoding), s.size());
   for (size_t i = 0; i < s.size(); ++i) poseFeatures(encoding, s[i]->T_base_tcp, x.col(i).data());
@@ -92,13 +102,15 @@ int trainReachability(const ReachabilityOptions& o) {
   metrics["options"] = {{"workspace_poses", o.data.workspace_poses}, {"perturbations_per_grasp", o.data.perturbations_per_grasp},
                         {"ik_seeds", o.data.ik_seeds}, {"cell_m", o.data.cell_m}, {"train_gap_m", o.data.train_gap_m}, {"seed", o.data.seed},
                         {"epochs", o.training.epochs}, {"batch", o.training.batch}, {"learning_rate", o.training.learning_rate}};
-  // The paper's network, the same on a continuous rotation encoding, and a smaller one for speed.
+  // The paper's network, the same on a continuous rotation encoding, and narrower ones for speed.
   struct Variant {
     std::string name, encoding;
     std::vector<int> hidden;
   };
   const std::vector<Variant> variants = {{"rpy", "rpy", {64, 64, 64, 64, 64}},
                                          {"rot6d", "rot6d", {64, 64, 64, 64, 64}},
+                                         {"rot6d_40", "rot6d", {40, 40, 40, 40, 40}},
+                                         {"rot6d_32", "rot6d", {32, 32, 32, 32, 32}},
                                          {"rot6d_small", "rot6d", {32, 32, 32}}};
   std::vector<std::pair<double, double>> validation;  // Spearman, 100 grasps in physics steps
   for (const Variant& v : variants) {
@@ -122,6 +134,7 @@ int trainReachability(const ReachabilityOptions& o) {
     m["encoding"] = encoding;
     m["hidden"] = v.hidden;
     m["weights"] = weights;
+    m["multiply_adds"] = multiplyAdds(encoding, v.hidden);
     for (int k : {1, 2}) {
       const Mlp::Matrix x = features(encoding, split[k]);
       Mlp::Vector y;
@@ -162,7 +175,7 @@ int trainReachability(const ReachabilityOptions& o) {
                  m["test"]["top1_groups"].get<int>(), m["test"]["top1_within_0.01"].get<double>(), train_s);
   }
   // Shipped: the best validation Spearman on the offered grasps, the sets the -R methods choose from (over
-  // the workspace poses a small network ranks nearly as well, within a grasp set it does not); the speed is
+  // the workspace poses a small network ranks nearly as well, within a grasp set not always); the speed is
   // recorded, not chosen by (it would make the choice depend on the machine's load); the test split decides nothing.
   size_t chosen = 0;
   for (size_t i = 1; i < variants.size(); ++i)
@@ -179,7 +192,7 @@ int trainReachability(const ReachabilityOptions& o) {
                    {fs::path(scenes) / "models" / "reachability_metrics.json", metrics.dump(2) + "\n"}});
     std::fprintf(stderr, "reachability: installed the %s model as %s/models/reachability.mlp\n", best.c_str(), scenes.c_str());
   }
-  std::cout << "reachability: " << o.out << "/reachability_{rpy,rot6d,rot6d_small}.mlp, reachability_metrics.json, "
+  std::cout << "reachability: " << o.out << "/reachability_{rpy,rot6d,rot6d_40,rot6d_32,rot6d_small}.mlp, reachability_metrics.json, "
             << "reachability_dataset.csv; chosen by validation: " << best << "\n";
   return 0;
 }
