@@ -33,7 +33,7 @@ target_link_libraries(handover_task PUBLIC handover_collision handover_robot han
 
 # Learned models, run by the project's own code (trained by app/train with libtorch).
 add_library(handover_learned learned/mlp.cc learned/pose_features.cc learned/learned_reachability.cc
-  learned/contact_window.cc learned/temporal_conv_net.cc learned/learned_contact.cc)
+  learned/model_file.cc learned/contact_window.cc learned/temporal_conv_net.cc learned/learned_contact.cc)
 target_link_libraries(handover_learned PUBLIC handover_task handover_common)
 
 # Motion policies: the MPC's, the reactive baseline, the line proposal.

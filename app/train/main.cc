@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "app/train/torch_mlp.h"
+#include "app/train/timing.h"
 #include "app/train/torch_tcn.h"
 #include "benchmarks/harness/contact_evaluation.h"
 #include "benchmarks/harness/rank_metrics.h"
@@ -61,19 +62,8 @@ double hundredGraspsInSteps(const Mlp& net, const std::vector<const Reachability
   const LearnedReachability model(net);
   std::vector<Pose> poses;
   for (size_t i = 0; i < 100 && i < poses_from.size(); ++i) poses.push_back(poses_from[i]->T_base_tcp);
-  std::vector<double> scores, ratios;
-  YardstickScene scene;
-  using Clock = std::chrono::steady_clock;
-  for (int round = 0; round < 20; ++round) {
-    const auto a = Clock::now();
-    for (int i = 0; i < 200; ++i) model.scoreBatch(poses, scores);
-    const auto b = Clock::now();
-    for (int i = 0; i < 2000; ++i) scene.step();
-    const auto c = Clock::now();
-    ratios.push_back((std::chrono::duration<double>(b - a).count() / 200) / (std::chrono::duration<double>(c - b).count() / 2000));
-  }
-  std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
-  return ratios[ratios.size() / 2];
+  std::vector<double> scores;
+  return physicsStepsPerCall([&] { model.scoreBatch(poses, scores); }, 200, 2000);
 }
 
 Mlp::Vector labels(const std::vector<const ReachabilitySample*>& s) {
@@ -229,19 +219,7 @@ double windowInSteps(const TemporalConvNet& net, const TemporalConvNet::Matrix& 
   const TemporalConvNet::Matrix one = x.leftCols(1);
   TemporalConvNet::Vector logit;
   std::vector<TemporalConvNet::Matrix> work;
-  YardstickScene scene;
-  std::vector<double> ratios;
-  using Clock = std::chrono::steady_clock;
-  for (int round = 0; round < 20; ++round) {
-    const auto a = Clock::now();
-    for (int i = 0; i < 50; ++i) net.forward(one, logit, work);
-    const auto b = Clock::now();
-    for (int i = 0; i < 1000; ++i) scene.step();
-    const auto c = Clock::now();
-    ratios.push_back((std::chrono::duration<double>(b - a).count() / 50) / (std::chrono::duration<double>(c - b).count() / 1000));
-  }
-  std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
-  return ratios[ratios.size() / 2];
+  return physicsStepsPerCall([&] { net.forward(one, logit, work); }, 50, 1000);
 }
 
 int trainContact(const ContactOptions& o) {

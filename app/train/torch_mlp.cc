@@ -1,5 +1,7 @@
 #include "app/train/torch_mlp.h"
 
+#include "app/train/epoch.h"
+
 #include <algorithm>
 #include <numeric>
 #include <random>
@@ -63,25 +65,19 @@ Mlp trainMlp(const std::string& kind, const std::string& encoding, const Mlp::Ma
   std::vector<int64_t> order(X.size(0));
   std::iota(order.begin(), order.end(), 0);
   for (int epoch = 0; epoch < o.epochs; ++epoch) {
-    std::shuffle(order.begin(), order.end(), rng);
-    const torch::Tensor perm = torch::from_blob(order.data(), {static_cast<int64_t>(order.size())}, torch::kInt64);
-    double loss_sum = 0;
-    int64_t seen = 0;
     net->train();
-    for (int64_t start = 0; start < X.size(0); start += o.batch) {
-      const torch::Tensor idx = perm.slice(0, start, std::min<int64_t>(start + o.batch, X.size(0)));
+    const double loss = trainEpoch(order, rng, o.batch, 1, [&](const torch::Tensor& idx) {
       adam.zero_grad();
-      const torch::Tensor loss = torch::mse_loss(net->forward(X.index_select(0, idx)), Y.index_select(0, idx));
-      loss.backward();
+      const torch::Tensor l = torch::mse_loss(net->forward(X.index_select(0, idx)), Y.index_select(0, idx));
+      l.backward();
       adam.step();
-      loss_sum += loss.item<double>() * idx.size(0);
-      seen += idx.size(0);
-    }
+      return l.item<double>();
+    });
     if (progress) {
       torch::NoGradGuard no_grad;
       net->eval();
       const double val = Xv.size(0) ? torch::mse_loss(net->forward(Xv), Yv).item<double>() : NAN;
-      progress(epoch, loss_sum / std::max<int64_t>(1, seen), val);
+      progress(epoch, loss, val);
     }
   }
   if (check && check->x) {

@@ -1,5 +1,7 @@
 #include "app/train/torch_tcn.h"
 
+#include "app/train/epoch.h"
+
 #include <torch/torch.h>
 
 #include <algorithm>
@@ -98,26 +100,19 @@ TemporalConvNet trainTcn(const Matrix& x_train, const std::vector<float>& y_trai
   int best_epoch = -1;
   std::vector<torch::Tensor> best;
   for (int epoch = 0; epoch < o.epochs; ++epoch) {
-    std::shuffle(order.begin(), order.end(), rng);
-    const torch::Tensor perm = torch::from_blob(order.data(), {static_cast<int64_t>(order.size())}, torch::kInt64);
-    double loss_sum = 0;
-    int64_t seen = 0;
     net->train();
-    for (int64_t start = 0; start < X.size(0); start += o.batch) {
-      const torch::Tensor idx = perm.slice(0, start, std::min<int64_t>(start + o.batch, X.size(0)));
-      if (idx.size(0) < 2) continue;  // batch normalization needs two
+    // Batch normalization needs two samples in a batch.
+    const double loss = trainEpoch(order, rng, o.batch, 2, [&](const torch::Tensor& idx) {
       adam.zero_grad();
-      const torch::Tensor loss =
-          torch::binary_cross_entropy_with_logits(net->forward(X.index_select(0, idx)), Y.index_select(0, idx));
-      loss.backward();
+      const torch::Tensor l = torch::binary_cross_entropy_with_logits(net->forward(X.index_select(0, idx)), Y.index_select(0, idx));
+      l.backward();
       adam.step();
-      loss_sum += loss.item<double>() * idx.size(0);
-      seen += idx.size(0);
-    }
+      return l.item<double>();
+    });
     torch::NoGradGuard no_grad;
     net->eval();
     const double val = Xv.size(0) ? torch::binary_cross_entropy_with_logits(net->forward(Xv), Yv).item<double>() : NAN;
-    if (progress) progress(epoch, loss_sum / std::max<int64_t>(1, seen), val);
+    if (progress) progress(epoch, loss, val);
     // Early stopping: the epoch with the lowest validation loss is kept (trials differ more than a
     // trial's windows do, and the network learns the training trials long after it stops generalizing).
     if (!(val >= best_val)) {

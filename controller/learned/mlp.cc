@@ -7,6 +7,7 @@
 
 #include "controller/common/input_error.h"
 #include "controller/common/write_file.h"
+#include "controller/learned/model_file.h"
 
 namespace handover {
 namespace {
@@ -14,15 +15,6 @@ namespace {
 constexpr const char* kMagic = "handover-mlp";
 constexpr int kVersion = 1;
 
-std::vector<float> numbers(std::istringstream& line, const std::string& path, const std::string& key, size_t n) {
-  std::vector<float> v;
-  float x;
-  while (line >> x) v.push_back(x);
-  if (v.size() != n) throw InputError(path, key, "expected " + std::to_string(n) + " numbers, found " + std::to_string(v.size()));
-  for (float f : v)
-    if (!std::isfinite(f)) throw InputError(path, key, "not a finite number");
-  return v;
-}
 
 }  // namespace
 
@@ -34,14 +26,7 @@ Mlp::Mlp(std::string kind, std::string encoding, std::vector<Layer> layers, Vect
 Mlp Mlp::load(const std::string& path, const std::string& expected_kind) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open the model file");
-  std::string magic;
-  int version = 0;
-  std::string first;
-  std::getline(in, first);
-  std::istringstream head(first);
-  head >> magic >> version;
-  if (magic != kMagic) throw InputError(path, "", "not a handover-mlp model file");
-  if (version != kVersion) throw InputError(path, "version", "version " + std::to_string(version) + " (this program reads " + std::to_string(kVersion) + ")");
+  model_file::readMagic(in, path, kMagic, kVersion);
   std::string kind, encoding;
   std::vector<int> sizes;
   std::vector<float> mean, stdv, out_mean, out_std;
@@ -60,9 +45,9 @@ Mlp Mlp::load(const std::string& path, const std::string& expected_kind) {
       if (sizes.back() != 1) throw InputError(path, "layers", "expected one output, found " + std::to_string(sizes.back()));
     } else if (key == "input_mean" || key == "input_std") {
       if (sizes.empty()) throw InputError(path, key, "before `layers`");
-      (key == "input_mean" ? mean : stdv) = numbers(line, path, key, sizes.front());
+      (key == "input_mean" ? mean : stdv) = model_file::numbers(line, path, key, sizes.front());
     } else if (key == "output_mean" || key == "output_std") {
-      (key == "output_mean" ? out_mean : out_std) = numbers(line, path, key, 1);
+      (key == "output_mean" ? out_mean : out_std) = model_file::numbers(line, path, key, 1);
     } else if (key == "weights") {
       weights = true;
     } else if (!key.empty()) {
@@ -81,21 +66,12 @@ Mlp Mlp::load(const std::string& path, const std::string& expected_kind) {
 
   size_t count = 0;
   for (size_t i = 1; i < sizes.size(); ++i) count += static_cast<size_t>(sizes[i]) * (sizes[i - 1] + 1);
-  std::vector<float> w(count);
-  in.read(reinterpret_cast<char*>(w.data()), static_cast<std::streamsize>(count * sizeof(float)));
-  const size_t got = static_cast<size_t>(in.gcount()) / sizeof(float);
-  if (got != count)
-    throw InputError(path, "weights", "truncated: " + std::to_string(got) + " of the " + std::to_string(count) + " weights the layers need");
-  if (in.peek() != std::char_traits<char>::eof()) throw InputError(path, "weights", "more bytes than the layers need");
+  const std::vector<float> w = model_file::weights(in, path, count);
   std::vector<Layer> layers;
   size_t at = 0;
   for (size_t i = 1; i < sizes.size(); ++i) {
     Layer l;
-    l.W = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(w.data() + at, sizes[i], sizes[i - 1]);
-    at += static_cast<size_t>(sizes[i]) * sizes[i - 1];
-    l.b = Eigen::Map<const Vector>(w.data() + at, sizes[i]);
-    at += sizes[i];
-    if (!l.W.allFinite() || !l.b.allFinite()) throw InputError(path, "weights", "layer " + std::to_string(i) + " holds a non-finite weight");
+    model_file::takeLayer(w, at, sizes[i], sizes[i - 1], l.W, l.b, path, static_cast<int>(i));
     layers.push_back(std::move(l));
   }
   return Mlp(kind, encoding, std::move(layers), Eigen::Map<const Vector>(mean.data(), mean.size()),
@@ -114,9 +90,7 @@ void Mlp::save(const std::string& path) const {
   out << "\noutput_mean " << output_mean_ << "\noutput_std " << output_std_ << "\nweights\n";
   std::string bytes = out.str();
   for (const Layer& l : layers_) {
-    const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> W = l.W;
-    bytes.append(reinterpret_cast<const char*>(W.data()), W.size() * sizeof(float));
-    bytes.append(reinterpret_cast<const char*>(l.b.data()), l.b.size() * sizeof(float));
+    model_file::appendLayer(bytes, l.W, l.b);
   }
   writeWhole(path, bytes);
 }

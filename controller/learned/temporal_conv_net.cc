@@ -6,6 +6,7 @@
 
 #include "controller/common/input_error.h"
 #include "controller/common/write_file.h"
+#include "controller/learned/model_file.h"
 
 namespace handover {
 namespace {
@@ -13,15 +14,6 @@ namespace {
 constexpr const char* kMagic = "handover-tcn";
 constexpr int kVersion = 1;
 
-std::vector<float> numbers(std::istringstream& line, const std::string& path, const std::string& key, size_t n) {
-  std::vector<float> v;
-  float x;
-  while (line >> x) v.push_back(x);
-  if (v.size() != n) throw InputError(path, key, "expected " + std::to_string(n) + " numbers, found " + std::to_string(v.size()));
-  for (float f : v)
-    if (!std::isfinite(f)) throw InputError(path, key, "not a finite number");
-  return v;
-}
 
 struct Shape {
   int kernel, in, out;
@@ -70,13 +62,7 @@ size_t TemporalConvNet::weightCount() const {
 TemporalConvNet TemporalConvNet::load(const std::string& path, const std::string& expected_kind) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open the model file");
-  std::string first, magic;
-  int version = 0;
-  std::getline(in, first);
-  std::istringstream head(first);
-  head >> magic >> version;
-  if (magic != kMagic) throw InputError(path, "", "not a handover-tcn model file");
-  if (version != kVersion) throw InputError(path, "version", "version " + std::to_string(version) + " (this program reads " + std::to_string(kVersion) + ")");
+  model_file::readMagic(in, path, kMagic, kVersion);
   std::string kind;
   int window = 0, signal_count = 0;
   double period = 0;
@@ -100,7 +86,7 @@ TemporalConvNet TemporalConvNet::load(const std::string& path, const std::string
       if (!(line >> period) || !(period > 0) || period > 1) throw InputError(path, key, "expected a period in (0, 1] s");
     } else if (key == "input_mean" || key == "input_std") {
       if (signal_count == 0) throw InputError(path, key, "before `signals`");
-      (key == "input_mean" ? mean : stdv) = numbers(line, path, key, signal_count);
+      (key == "input_mean" ? mean : stdv) = model_file::numbers(line, path, key, signal_count);
     } else if (key == "layer") {
       std::string type;
       line >> type;
@@ -128,23 +114,14 @@ TemporalConvNet TemporalConvNet::load(const std::string& path, const std::string
 
   size_t count = 0;
   for (const Shape& s : shapes) count += static_cast<size_t>(s.out) * (s.kernel * s.in + 1);
-  std::vector<float> w(count);
-  in.read(reinterpret_cast<char*>(w.data()), static_cast<std::streamsize>(count * sizeof(float)));
-  const size_t got = static_cast<size_t>(in.gcount()) / sizeof(float);
-  if (got != count)
-    throw InputError(path, "weights", "truncated: " + std::to_string(got) + " of the " + std::to_string(count) + " weights the layers need");
-  if (in.peek() != std::char_traits<char>::eof()) throw InputError(path, "weights", "more bytes than the layers need");
+  const std::vector<float> w = model_file::weights(in, path, count);
   std::vector<Layer> layers;
   size_t at = 0;
   for (size_t i = 0; i < shapes.size(); ++i) {
     const Shape& s = shapes[i];
     Layer l;
     l.kernel = s.kernel;
-    l.W = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(w.data() + at, s.out, s.kernel * s.in);
-    at += static_cast<size_t>(s.out) * s.kernel * s.in;
-    l.b = Eigen::Map<const Vector>(w.data() + at, s.out);
-    at += s.out;
-    if (!l.W.allFinite() || !l.b.allFinite()) throw InputError(path, "weights", "layer " + std::to_string(i + 1) + " holds a non-finite weight");
+    model_file::takeLayer(w, at, s.out, static_cast<Eigen::Index>(s.kernel) * s.in, l.W, l.b, path, static_cast<int>(i + 1));
     layers.push_back(std::move(l));
   }
   return TemporalConvNet(kind, window, period, std::move(layers), Eigen::Map<const Vector>(mean.data(), mean.size()),
@@ -168,9 +145,7 @@ void TemporalConvNet::save(const std::string& path) const {
   out << "\nweights\n";
   std::string bytes = out.str();
   for (const Layer& l : layers_) {
-    const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> W = l.W;
-    bytes.append(reinterpret_cast<const char*>(W.data()), W.size() * sizeof(float));
-    bytes.append(reinterpret_cast<const char*>(l.b.data()), l.b.size() * sizeof(float));
+    model_file::appendLayer(bytes, l.W, l.b);
   }
   writeWhole(path, bytes);
 }
