@@ -32,7 +32,7 @@ add_library(handover_task task/grasp_feasibility.cc task/grasp_selector.cc task/
 target_link_libraries(handover_task PUBLIC handover_collision handover_robot handover_perception)
 
 # Learned models, run by the project's own code (trained by app/train with libtorch).
-add_library(handover_learned learned/mlp.cc learned/pose_features.cc learned/learned_reachability.cc
+add_library(handover_learned learned/mlp.cc learned/mlp_lanes.cc learned/pose_features.cc learned/learned_reachability.cc
   learned/model_file.cc learned/contact_window.cc learned/temporal_conv_net.cc learned/learned_contact.cc)
 target_link_libraries(handover_learned PUBLIC handover_task handover_common)
 

@@ -9,6 +9,7 @@
 #include "benchmarks/harness/rank_metrics.h"
 #include "controller/common/input_error.h"
 #include "controller/learned/learned_reachability.h"
+#include "controller/learned/mlp_lanes.h"
 #include "controller/learned/pose_features.h"
 #include "benchmarks/harness/reachability_dataset.h"
 #include "controller/common/scenes_dir.h"
@@ -90,6 +91,26 @@ TEST_F(ModelFile, RoundTripsAndScoresAsTheNetworkWrittenOut) {
     poseFeatures("rot6d", poses[i], x.data());
     EXPECT_NEAR(batch[i], reference(saved, x), 1e-5 * std::max(1.0, std::abs(batch[i])));
     EXPECT_NEAR(model.score(poses[i]), batch[i], 1e-5 * std::max(1.0, std::abs(batch[i]))) << "one pose as in a batch";
+  }
+}
+
+TEST(MlpLanes, EqualsTheEigenForwardForAnyWidthAndBatch) {
+  // Widths that are not multiples of the eight units done at once, batches that do not fill the lanes.
+  for (const std::vector<int>& sizes : {std::vector<int>{9, 40, 40, 40, 40, 40, 1}, std::vector<int>{6, 13, 5, 1}}) {
+    const Mlp net = randomNet(sizes, sizes[0] == 9 ? "rot6d" : "rpy", 4);
+    const MlpLanes lanes(net);
+    for (int n : {1, 7, 16, 17, 100}) {
+      std::mt19937 rng(n);
+      std::normal_distribution<float> g(0, 1);
+      const Mlp::Matrix x = Mlp::Matrix::NullaryExpr(sizes[0], n, [&] { return g(rng); });
+      Mlp::Vector ref;
+      std::vector<Mlp::Matrix> work;
+      net.forward(x, ref, work);
+      std::vector<double> fast;
+      lanes.forward(x, fast);
+      ASSERT_EQ(static_cast<int>(fast.size()), n);
+      for (int i = 0; i < n; ++i) EXPECT_NEAR(fast[i], ref[i], 1e-5 * std::max(1.0f, std::abs(ref[i]))) << n << " " << i;
+    }
   }
 }
 

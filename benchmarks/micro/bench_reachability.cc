@@ -8,6 +8,7 @@
 #include "benchmarks/micro/yardstick.h"
 #include "controller/common/scenes_dir.h"
 #include "controller/learned/learned_reachability.h"
+#include "controller/learned/pose_features.h"
 #include "controller/task/ik_reachability.h"
 #include "sim/mjcf/scene_builder.h"
 
@@ -42,6 +43,24 @@ void BM_LearnedReachability100Grasps(benchmark::State& state) {
   unit.report(state);
 }
 BENCHMARK(BM_LearnedReachability100Grasps)->Unit(benchmark::kMicrosecond)->MinTime(1.0)->UseRealTime();
+
+// The same network by its Eigen reference (Mlp::forward), which the lanes replaced: before and after.
+void BM_LearnedReachability100GraspsEigen(benchmark::State& state) {
+  const LearnedReachability model = LearnedReachability::load(shippedReachabilityModel(scenesDir()));
+  const std::vector<Pose> poses = grasps();
+  Mlp::Matrix x(model.net().inputs(), static_cast<Eigen::Index>(poses.size()));
+  Mlp::Vector y;
+  std::vector<Mlp::Matrix> work;
+  LocalYardstick unit;
+  for (auto _ : state) {
+    for (size_t i = 0; i < poses.size(); ++i) poseFeatures(model.net().encoding(), poses[i], x.col(static_cast<Eigen::Index>(i)).data());
+    model.net().forward(x, y, work);
+    benchmark::DoNotOptimize(y.data());
+    unit.between(state);
+  }
+  unit.report(state);
+}
+BENCHMARK(BM_LearnedReachability100GraspsEigen)->Unit(benchmark::kMicrosecond)->MinTime(1.0)->UseRealTime();
 
 void BM_IkReachability100Grasps(benchmark::State& state) {
   const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenesDir()));

@@ -15,7 +15,7 @@ LearnedReachability LearnedReachability::load(const std::string& path) {
   return LearnedReachability(std::move(net));
 }
 
-LearnedReachability::LearnedReachability(Mlp net) : net_(std::move(net)) {}
+LearnedReachability::LearnedReachability(Mlp net) : net_(std::move(net)), lanes_(net_) {}
 
 double LearnedReachability::score(const Pose& T) const {
   std::vector<double> s;
@@ -27,9 +27,7 @@ void LearnedReachability::scoreBatch(const std::vector<Pose>& poses, std::vector
   const int n = static_cast<int>(poses.size());
   x_.resize(net_.inputs(), n);
   for (int i = 0; i < n; ++i) poseFeatures(net_.encoding(), poses[i], x_.col(i).data());
-  net_.forward(x_, y_, work_);
-  scores.resize(n);
-  for (int i = 0; i < n; ++i) scores[i] = y_[i];
+  lanes_.forward(x_, scores);
 }
 
 std::string shippedReachabilityModel(const std::string& scenes_dir) { return scenes_dir + "/models/reachability.mlp"; }

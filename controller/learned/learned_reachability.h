@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "controller/learned/mlp.h"
+#include "controller/learned/mlp_lanes.h"
 #include "controller/task/reachability.h"
 
 namespace handover {
@@ -24,9 +25,8 @@ class LearnedReachability final : public ReachabilityModel {
 
  private:
   Mlp net_;
+  MlpLanes lanes_;  // the fast path scoreBatch runs (Mlp::forward is its reference)
   mutable Mlp::Matrix x_;
-  mutable Mlp::Vector y_;
-  mutable std::vector<Mlp::Matrix> work_;
 };
 
 // The shipped model: scenes/models/reachability.mlp under the scenes folder.
