@@ -45,8 +45,7 @@ Command addContactEval(CLI::App& app) {
     d.window = net.window();
     d.period_s = net.period();
     const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenes));
-    std::vector<Scenario> scenarios;
-    for (const std::string& f : suiteScenarios("perception", scenes)) scenarios.push_back(loadScenario(f, scenes));
+    const std::vector<Scenario> scenarios = loadSuiteScenarios("perception", scenes);
     const ContactDataset data = makeContactDataset(d, chain, scenarios);
     const std::vector<double> p = contactProbabilities(net, data);
     const nlohmann::json metrics = contactEvaluation(data, p, o->probability);

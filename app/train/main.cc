@@ -77,8 +77,7 @@ int trainReachability(const ReachabilityOptions& o) {
   checkWritableDir(o.out);
   const std::string scenes = scenesDir();
   const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenes));
-  std::vector<Scenario> scenarios;
-  for (const std::string& f : suiteScenarios("perception", scenes)) scenarios.push_back(loadScenario(f, scenes));
+  const std::vector<Scenario> scenarios = loadSuiteScenarios("perception", scenes);
   std::fprintf(stderr, "reachability: labelling %d workspace poses and the offered grasps of %zu scenarios (%d IK seeds each)\n",
                o.data.workspace_poses, scenarios.size(), o.data.ik_seeds);
   const std::vector<ReachabilitySample> data = makeReachabilityDataset(o.data, chain, scenarios);
@@ -227,8 +226,7 @@ int trainContact(const ContactOptions& o) {
   checkWritableDir(o.out);
   const std::string scenes = scenesDir();
   const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenes));
-  std::vector<Scenario> scenarios;
-  for (const std::string& f : suiteScenarios("perception", scenes)) scenarios.push_back(loadScenario(f, scenes));
+  const std::vector<Scenario> scenarios = loadSuiteScenarios("perception", scenes);
   auto make = [&](std::uint64_t seed, int samples, int stride, const char* what) {
     ContactDatasetOptions d = o.data;
     d.seed = seed;

@@ -171,8 +171,7 @@ void writeSummary(const PerceptionSuiteOptions& o, const std::vector<nlohmann::j
 
 PerceptionSuiteReport runPerceptionSuite(const PerceptionSuiteOptions& o, const EpisodeConfig& config) {
   const std::string scenes = scenesDir();
-  std::vector<Scenario> scenarios;
-  for (const std::string& path : suiteScenarios("perception", scenes)) scenarios.push_back(loadScenario(path, scenes));
+  const std::vector<Scenario> scenarios = loadSuiteScenarios("perception", scenes);
   std::vector<nlohmann::json> rows(scenarios.size());
   std::vector<bool> done(scenarios.size(), false);
   PerceptionSuiteReport report;

@@ -226,6 +226,12 @@ void writeSummaries(const SuiteOptions& o, const std::vector<Config>& configs, c
 
 std::string suiteNames() { return "location, rotation, household, smoke, perception"; }
 
+std::vector<Scenario> loadSuiteScenarios(const std::string& suite, const std::string& scenes_dir) {
+  std::vector<Scenario> scenarios;
+  for (const std::string& f : suiteScenarios(suite, scenes_dir)) scenarios.push_back(loadScenario(f, scenes_dir));
+  return scenarios;
+}
+
 std::vector<std::string> suiteScenarios(const std::string& suite, const std::string& scenes_dir) {
   std::string prefix;
   if (suite == "location") prefix = "location_";

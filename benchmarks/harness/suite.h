@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "benchmarks/harness/episode_config.h"
+#include "sim/scenario/scenario.h"
 
 namespace handover {
 
@@ -28,6 +29,8 @@ struct SuiteOptions {
 
 // The scenario files of a suite, sorted; throws InputError for an unknown suite.
 std::vector<std::string> suiteScenarios(const std::string& suite, const std::string& scenes_dir);
+// The same, loaded (loadScenario).
+std::vector<Scenario> loadSuiteScenarios(const std::string& suite, const std::string& scenes_dir);
 std::string suiteNames();
 
 struct SuiteReport {
