@@ -10,7 +10,6 @@
 // by the simulator, as the paper's "a contact event within the window": the gripper or arm touched the
 // object, the human or the table in the window's span. Beside them, each trial records the contact
 // onset and when the force threshold detector (run on every robot period from the reset on) first fired.
-#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -29,8 +29,8 @@ std::map<int, double> learnedFirings(const ContactDataset& data, const std::vect
   std::map<int, double> first;
   for (size_t i = 0; i < data.samples.size(); ++i) {
     const ContactSample& s = data.samples[i];
-    first.emplace(s.trial, -1.0);
-    if (s.armed && p[i] >= fire && first[s.trial] < 0) first[s.trial] = s.time;
+    double& fired = first.emplace(s.trial, -1.0).first->second;
+    if (s.armed && p[i] >= fire && fired < 0) fired = s.time;
   }
   return first;
 }
