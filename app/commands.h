@@ -22,6 +22,7 @@ Command addContactEval(CLI::App& app);   // the learned contact detector on a fr
 Command addPerceive(CLI::App& app);  // the vision stack on one frame
 Command addConfig(CLI::App& app);    // every configuration key as YAML
 Command addFeasibility(CLI::App& app);  // whether any grasp of a scenario can be reached
+Command addExampleObject(CLI::App& app);  // an example mesh object, its object file and a scenario
 
 // `handover train ARGS`: runs handover-train ARGS from this program's folder (exit 2 if it was not built).
 int runTrainer(int argc, char** argv);

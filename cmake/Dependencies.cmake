@@ -10,6 +10,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 2 REQUIRED)  # the command line (app/ only)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(assimp 5 REQUIRED)  # mesh objects (sim/mesh)
+find_package(Qhull REQUIRED)     # their convex pieces (libqhull_r)
 
 find_package(mujoco 2.2 REQUIRED)
 # Debian's mujoco target lists /usr/include/libqhull_r/, which only libqhull-dev provides.

@@ -24,6 +24,8 @@ packages=(
   # MuJoCo 2.2.2; its CMake target names /usr/include/libqhull_r and calls find_dependency(OpenGL).
   libmujoco-dev libqhull-dev libgl-dev libopengl-dev
   libosmesa6-dev libopencv-dev
+  # objects from mesh files: assimp reads them (libqhull-dev, above, builds their convex pieces)
+  libassimp-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   # scripts/report.py: the figures

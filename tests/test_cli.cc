@@ -130,6 +130,7 @@ TEST(Cli, EverySubcommandAnswersHelpWithItsOptions) {
       {"video", {"--scenario", "--methods", "--out", "--seed", "--perception", "--config", "--width", "=640", "--height", "--jobs"}},
       {"reachability", {"--poses", "--out"}},
       {"contact-eval", {"--seed", "=1000", "--samples", "--out", "--model", "--probability", "--windows"}},
+      {"example-object", {"--shape", "=mug", "--format", "=obj", "--holding", "--out"}},
       {"fk", {"--q"}},
       {"config", {"--config"}}};
   for (const auto& [command, options] : expected) {
@@ -144,7 +145,7 @@ TEST(Cli, EverySubcommandAnswersHelpWithItsOptions) {
   EXPECT_NE(top.out.find("Exit codes: 0 success, 1 the handover failed"), std::string::npos) << top.out;
   const Result unknown = run("simulate --scenario x");
   EXPECT_EQ(unknown.code, 2);
-  EXPECT_NE(unknown.out.find("unknown command 'simulate' (known: run, bench, sweep, video, render, perceive, reach, feasibility, reachability, contact-eval, fk, config"), std::string::npos)
+  EXPECT_NE(unknown.out.find("unknown command 'simulate' (known: run, bench, sweep, video, render, perceive, reach, feasibility, reachability, contact-eval, example-object, fk, config"), std::string::npos)
       << unknown.out;
 }
 
@@ -325,6 +326,30 @@ TEST(Cli, ReachDrivesTheSimulatedPandaToThePoseAndRecordsAVideo) {
   const Result t = run("reach --target 0.557,0.031,0.545,0,1,0,0 --timeout 5");
   ASSERT_EQ(t.code, 0) << t.out;
   EXPECT_LT(nlohmann::json::parse(t.out)["time_s"].get<double>(), 3.0) << t.out;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, ExampleObjectWritesAMeshObjectAndABadMeshStopsARunBeforeAnythingIsWritten) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "handover_cli_example_object";
+  std::filesystem::remove_all(dir);
+  const Result r = run("example-object --shape tool --format stl --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"tool.stl", "tool.yaml", "tool_handover.yaml"}) EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  EXPECT_NE(r.out.find("convex pieces"), std::string::npos) << r.out;
+  const Result shape = run("example-object --shape cube --out " + dir.string());
+  EXPECT_EQ(shape.code, 2);
+  EXPECT_NE(shape.out.find("unknown shape"), std::string::npos) << shape.out;
+  // The object file names a mesh that is not there: exit 2 naming the object file, its key and the mesh.
+  std::filesystem::remove(dir / "tool.stl");
+  const std::filesystem::path out = dir / "run";
+  const Result missing = run("run --scenario " + (dir / "tool_handover.yaml").string() + " --method mpc --out " + out.string());
+  EXPECT_EQ(missing.code, 2) << missing.out;
+  EXPECT_NE(missing.out.find((dir / "tool.yaml").string() + ": mesh: mesh file"), std::string::npos) << missing.out;
+  EXPECT_NE(missing.out.find("not found"), std::string::npos) << missing.out;
+  EXPECT_FALSE(std::filesystem::exists(out / "episode.json"));
 }
 
 }  // namespace

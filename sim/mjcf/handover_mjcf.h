@@ -8,6 +8,7 @@
 namespace handover {
 
 // The object at T_world_object: one geom per part, the mass spread by volume. Geoms are named object_<i>.
+// A mesh object: its surface as the visual, its convex pieces as the collision geoms object_<i>.
 std::string objectMjcf(const ObjectSpec& object, const Pose& T_world_object);
 
 // The hand posed by `grip` at T_world_palm, the weld holding `object` (relative pose fixed by the bodies'

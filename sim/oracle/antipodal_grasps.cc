@@ -2,12 +2,15 @@
 
 #include <cmath>
 
+#include "sim/oracle/mesh_grasps.h"
 #include "sim/scenario/shape_distance.h"
 
 namespace handover {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+}  // namespace
 
 Pose tcpFrame(const Eigen::Vector3d& p, const Eigen::Vector3d& approach, const Eigen::Vector3d& closing) {
   Pose T = Pose::Identity();
@@ -19,6 +22,8 @@ Pose tcpFrame(const Eigen::Vector3d& p, const Eigen::Vector3d& approach, const E
   T.translation() = p;
   return T;
 }
+
+namespace {
 
 // Places along [-extent, extent], centre first.
 std::vector<double> along(double extent, int n) {
@@ -91,35 +96,44 @@ std::vector<Candidate> candidatesOnPart(const ObjectPart& part, double max_objec
           for (int k = 0; k < 3; ++k)
             if (k != j) add(side * I.col(j) * tcpInset(h.x(), depth, pad_offset), -side * I.col(j), I.col(k), 2 * h.x(), 0, 0);
       break;
+    case ObjectPart::Shape::kConvex: break;  // mesh objects: sampled on their surface (mesh_grasps.h)
   }
   return out;
 }
 
 }  // namespace
 
+bool openGripperFits(const ObjectSpec& object, const Pose& T, const GripperGeometry& gripper,
+                     const std::vector<Eigen::Vector3d>& open_points, double clearance) {
+  const Pose identity = Pose::Identity();
+  for (const Eigen::Vector3d& p : open_points)
+    if (objectWithin(object, identity, T * p, clearance)) return false;
+  for (int i = -4; i <= 4; ++i)  // object between the pads, at their middle
+    if (objectWithin(object, identity, T * Eigen::Vector3d(0, gripper.max_width / 2 * i / 4.0, -gripper.padOffset()), 0))
+      return true;
+  return false;
+}
+
+double graspScore(double quality, double width, const GripperGeometry& gripper) {
+  return std::clamp(0.4 + 0.35 * quality + 0.25 * (1 - width / gripper.max_width), 0.0, 1.0);
+}
+
 std::vector<ObjectGrasp> sampleAntipodalGrasps(const ObjectSpec& object, const GripperGeometry& gripper,
                                                const GraspSamplingConfig& c) {
   const std::vector<Eigen::Vector3d> open = gripper.surfacePoints(gripper.max_width);
-  const Pose identity = Pose::Identity();
   std::vector<ObjectGrasp> grasps;
-  // Whether the open gripper at T (object frame) clears the object and closes on some of it.
-  auto feasible = [&](const Pose& T) {
-    for (const Eigen::Vector3d& p : open)
-      if (objectDistance(object, identity, T * p) < c.clearance) return false;
-    for (int i = -4; i <= 4; ++i)  // object between the pads, at their middle
-      if (objectDistance(object, identity, T * Eigen::Vector3d(0, gripper.max_width / 2 * i / 4.0, -gripper.padOffset())) < 0)
-        return true;
-    return false;
-  };
-  for (const ObjectPart& part : object.parts)
-    for (double depth : c.depths)
-      for (const Candidate& cand : candidatesOnPart(part, gripper.max_width - c.stroke_margin, c, depth, gripper.padOffset())) {
-        const Pose T = part.T_object_part * cand.T_part_tcp;
-        if (!feasible(T)) continue;
-        const double centred = cand.extent > 0 ? 1 - std::abs(cand.offset) / cand.extent : 1.0;
-        const double room = 1 - cand.width / gripper.max_width;
-        grasps.push_back({T, std::clamp(0.4 + 0.35 * centred + 0.25 * room, 0.0, 1.0), cand.width});
-      }
+  if (object.mesh) {
+    grasps = sampleMeshGrasps(object, gripper, c);
+  } else {
+    for (const ObjectPart& part : object.parts)
+      for (double depth : c.depths)
+        for (const Candidate& cand : candidatesOnPart(part, gripper.max_width - c.stroke_margin, c, depth, gripper.padOffset())) {
+          const Pose T = part.T_object_part * cand.T_part_tcp;
+          if (!openGripperFits(object, T, gripper, open, c.clearance)) continue;
+          const double centred = cand.extent > 0 ? 1 - std::abs(cand.offset) / cand.extent : 1.0;
+          grasps.push_back({T, graspScore(centred, cand.width, gripper), cand.width});
+        }
+  }
   if (static_cast<int>(grasps.size()) > c.max_grasps) {  // thin out evenly, keeping the order
     std::vector<ObjectGrasp> kept;
     for (int i = 0; i < c.max_grasps; ++i) kept.push_back(grasps[i * grasps.size() / c.max_grasps]);

@@ -1,8 +1,9 @@
 #pragma once
 // Antipodal grasps for the Panda gripper sampled on an object's true collision primitives, kept in the
 // object frame: across every box, cylinder, capsule or sphere part thin enough for the 80 mm stroke,
-// from each side, at several places along the part. Grasps whose open gripper would hit the object, or
-// that close on nothing, are dropped. Deterministic (no random numbers).
+// from each side, at several places along the part; on a mesh object, antipodal pairs on its triangles
+// (mesh_grasps.h). Grasps whose open gripper would hit the object, or that close on nothing, are dropped.
+// Deterministic (primitives: no random numbers; meshes: a fixed seed).
 #include <vector>
 
 #include "controller/common/config_fields.h"
@@ -29,6 +30,15 @@ struct GraspSamplingConfig {
   int max_grasps = 200;
 };
 void fields(ConfigFields& f, GraspSamplingConfig& c);
+
+// The TCP frame at p approaching along `approach` (z), closing along `closing` (y, made orthogonal).
+Pose tcpFrame(const Eigen::Vector3d& p, const Eigen::Vector3d& approach, const Eigen::Vector3d& closing);
+// Whether the gripper, open, at T_object_tcp keeps `clearance` from the object and has some of it between
+// the pads' middles.
+bool openGripperFits(const ObjectSpec& object, const Pose& T_object_tcp, const GripperGeometry& gripper,
+                     const std::vector<Eigen::Vector3d>& open_points, double clearance);
+// 0.4 + 0.35 quality + 0.25 room in the stroke, in [0, 1]: the score of every sampled grasp.
+double graspScore(double quality, double width, const GripperGeometry& gripper);
 
 std::vector<ObjectGrasp> sampleAntipodalGrasps(const ObjectSpec& object, const GripperGeometry& gripper = {},
                                                const GraspSamplingConfig& config = {});

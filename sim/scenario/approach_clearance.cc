@@ -40,7 +40,7 @@ void checkApproachClear(const Scenario& s, const std::vector<Eigen::Vector4d>& r
       const std::string link = i < links.size() ? links[i] : "the robot";
       if (hand.within(T_palm_world * c, r))
         throw InputError(s.source, key, "puts the human's hand into " + link + " of the robot at home" + when);
-      if (objectDistance(s.object, T_world_object, c) < r)
+      if (objectWithin(s.object, T_world_object, c, r))
         throw InputError(s.source, key, "puts the object into " + link + " of the robot at home" + when);
     }
   };

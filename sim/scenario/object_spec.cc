@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "controller/common/input_error.h"
 #include "controller/common/yaml_reader.h"
+#include "sim/scenario/mesh_object.h"
 
 namespace handover {
 namespace {
@@ -88,6 +90,7 @@ double ObjectPart::volume() const {
     case Shape::kCylinder: return kPi * size.x() * size.x() * 2 * size.y();
     case Shape::kCapsule: return kPi * size.x() * size.x() * (2 * size.y() + 4.0 / 3.0 * size.x());
     case Shape::kSphere: return 4.0 / 3.0 * kPi * std::pow(size.x(), 3);
+    case Shape::kConvex: return hull->volume;
   }
   return 0;
 }
@@ -103,6 +106,11 @@ double ObjectPart::lowestZ(const Pose& T_world_object) const {
     case Shape::kCylinder: return cz - az * size.y() - size.x() * std::sqrt(std::max(0.0, 1 - az * az));
     case Shape::kCapsule: return cz - az * size.y() - size.x();
     case Shape::kSphere: return cz - size.x();
+    case Shape::kConvex: {
+      double z = std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector3d& v : hull->vertices) z = std::min(z, (T * v).z());
+      return z;
+    }
   }
   return cz;
 }
@@ -140,7 +148,12 @@ double ObjectSpec::lowestZ(const Pose& T_world_object) const {
 
 double ObjectSpec::boundingRadius() const {
   double r = 0;
-  for (const ObjectPart& p : parts) r = std::max(r, p.T_object_part.translation().norm() + p.size.norm());
+  for (const ObjectPart& p : parts) {
+    if (p.shape == ObjectPart::Shape::kConvex)
+      for (const Eigen::Vector3d& v : p.hull->vertices) r = std::max(r, v.norm());
+    else
+      r = std::max(r, p.T_object_part.translation().norm() + p.size.norm());
+  }
   return r;
 }
 
@@ -151,17 +164,23 @@ ObjectSpec readObjectSpec(const YamlReader& r) {
   spec.source = r.source();
   spec.fingerprint = r.fingerprint();
   spec.name = std::filesystem::path(spec.source).stem().string();
-  if (!r.has("mass")) r.fail("mass", "missing");
-  r.read("mass", spec.mass, 0.001, 5.0);
   r.read("rgba", spec.rgba, 0, 1);
-  for (const YamlReader& part : r.list("parts")) spec.parts.push_back(readPart(part));
-  if (spec.parts.empty()) r.fail("parts", "an object needs at least one part");
+  if (r.has("mesh")) {
+    if (r.has("parts")) r.fail("parts", "give either parts or mesh, not both");
+    readMeshObject(r, spec);
+  } else {
+    if (!r.has("mass")) r.fail("mass", "missing");
+    r.read("mass", spec.mass, 0.001, 5.0);
+    for (const YamlReader& part : r.list("parts")) spec.parts.push_back(readPart(part));
+    if (spec.parts.empty()) r.fail("parts", "an object needs at least one part (or a mesh)");
+  }
   for (const YamlReader& h : r.list("holdings")) {
     spec.holdings.push_back(readHolding(h));
     if (spec.findHolding(spec.holdings.back().name) != &spec.holdings.back())
       h.fail("name", "duplicate holding way '" + spec.holdings.back().name + "'");
   }
   if (spec.holdings.empty()) r.fail("holdings", "an object needs at least one holding way");
+  if (spec.mesh) checkHoldingsOnSurface(spec);
   r.finish();
   return spec;
 }

@@ -1,22 +1,29 @@
 #pragma once
 // A handover object as scene data (scenes/objects/NAME.yaml): collision primitives that a parallel
-// gripper can grasp, mass, and the named ways a human holds it. No MuJoCo here: the grasp oracle and
-// the scenario checks read the same description that object_mjcf.cc turns into a MuJoCo body.
+// gripper can grasp, or a mesh file with its convex pieces (mesh_object.h), mass, and the named ways a
+// human holds it. No MuJoCo here: the grasp oracle and the scenario checks read the same description that
+// handover_mjcf.cc turns into a MuJoCo body.
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "controller/common/types.h"
+#include "sim/mesh/convex_hull.h"
+#include "sim/mesh/mesh_repair.h"
+#include "sim/mesh/triangle_mesh.h"
 
 namespace handover {
 
 struct ObjectPart {
-  enum class Shape { kBox, kCylinder, kCapsule, kSphere };
+  enum class Shape { kBox, kCylinder, kCapsule, kSphere, kConvex };
   Shape shape = Shape::kBox;
   // MuJoCo geom size: box half extents; cylinder and capsule (radius, half length, -); sphere (radius, -, -).
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
-  Pose T_object_part = Pose::Identity();  // cylinder and capsule axes along the part's z
+  Pose T_object_part = Pose::Identity();  // cylinder and capsule axes along the part's z; identity for kConvex
+  std::shared_ptr<const ConvexHull> hull;  // kConvex: a convex piece of a mesh, in the object frame
   double volume() const;
   // Lowest z of the part's surface when the object is at T_world_object.
   double lowestZ(const Pose& T_world_object) const;
@@ -39,6 +46,17 @@ struct HoldingWay {
   Eigen::Matrix3d R_world_palm() const;
 };
 
+// An object made from a mesh file: its surface (the visual, and where grasps and holdings are found) and
+// its mass distribution; the collision pieces are the object's kConvex parts.
+struct ObjectMesh {
+  std::string file;  // as opened
+  double scale = 1;
+  std::shared_ptr<const TriangleMesh> surface;  // object frame, metres
+  Eigen::Vector3d centre_of_mass = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // kg m^2, about the centre of mass, object axes
+  MeshRepairs repairs;
+};
+
 struct ObjectSpec {
   std::string name;    // file stem
   std::string source;  // file path, for errors
@@ -47,6 +65,7 @@ struct ObjectSpec {
   std::array<double, 4> rgba{0.7, 0.7, 0.7, 1};
   std::vector<ObjectPart> parts;
   std::vector<HoldingWay> holdings;  // the first is the default
+  std::optional<ObjectMesh> mesh;    // set for an object file with `mesh:`
 
   const HoldingWay* findHolding(const std::string& name) const;
   std::string holdingNames() const;  // "a, b, c" for error messages

@@ -32,13 +32,19 @@ Scenario readScenario(const YamlReader& r, const std::string& scenes_dir) {
   std::string object;
   r.read("object", object);
   if (object.empty()) r.fail("object", "missing");
-  const auto known = objectNames(scenes_dir);
-  if (std::find(known.begin(), known.end(), object) == known.end()) {
-    std::string list;
-    for (const std::string& n : known) list += (list.empty() ? "" : ", ") + n;
-    r.fail("object", "unknown object '" + object + "' (known: " + list + ")");
+  if (std::filesystem::path(object).extension() == ".yaml") {  // an object file, relative to this scenario
+    const std::filesystem::path path = std::filesystem::path(s.source).parent_path() / object;
+    if (!std::filesystem::is_regular_file(path)) r.fail("object", "object file '" + path.string() + "' not found");
+    s.object = loadObjectSpecFile(path.string());
+  } else {
+    const auto known = objectNames(scenes_dir);
+    if (std::find(known.begin(), known.end(), object) == known.end()) {
+      std::string list;
+      for (const std::string& n : known) list += (list.empty() ? "" : ", ") + n;
+      r.fail("object", "unknown object '" + object + "' (known: " + list + "; or an object file NAME.yaml beside the scenario)");
+    }
+    s.object = loadObjectSpec(scenes_dir, object);
   }
-  s.object = loadObjectSpec(scenes_dir, object);
   s.fingerprint = fnv1a(fingerprintHex(s.body.fingerprint),
                         fnv1a(fingerprintHex(s.hand.fingerprint), fnv1a(fingerprintHex(s.object.fingerprint), r.fingerprint())));
   for (const HoldingWay& h : s.object.holdings) {

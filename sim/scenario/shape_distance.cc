@@ -25,6 +25,11 @@ double objectDistance(const ObjectSpec& object, const Pose& T_world_object, cons
     const Pose& T = part.T_object_part;
     double d = 0;
     switch (part.shape) {
+      case ObjectPart::Shape::kConvex:
+        // The bounding sphere first: most points are far from most pieces of a mesh.
+        if ((p - part.hull->centre).norm() - part.hull->radius >= best) continue;
+        d = part.hull->signedDistance(p);
+        break;
       case ObjectPart::Shape::kBox: d = geometry::boxDistance(T, part.size, p); break;
       case ObjectPart::Shape::kCylinder: d = geometry::cylinderDistance(T, part.size.x(), part.size.y(), p); break;
       case ObjectPart::Shape::kCapsule: {
@@ -37,6 +42,14 @@ double objectDistance(const ObjectSpec& object, const Pose& T_world_object, cons
     best = std::min(best, d);
   }
   return best;
+}
+
+bool objectWithin(const ObjectSpec& object, const Pose& T_world_object, const Eigen::Vector3d& p_world, double d) {
+  if (!object.mesh) return objectDistance(object, T_world_object, p_world) < d;
+  const Eigen::Vector3d p = T_world_object.inverse() * p_world;
+  for (const ObjectPart& part : object.parts)
+    if (part.hull->within(p, d)) return true;
+  return false;
 }
 
 double handDistance(const std::vector<HandPrimitive>& hand, const Pose& T_world_palm, const Eigen::Vector3d& p_world) {

@@ -10,6 +10,9 @@ namespace handover {
 
 // Smallest signed distance from p (world) to any part of the object at T_world_object.
 double objectDistance(const ObjectSpec& object, const Pose& T_world_object, const Eigen::Vector3d& p);
+// objectDistance(object, T_world_object, p) < d, faster for mesh objects (most points are far from most
+// pieces, and proved so by one face plane).
+bool objectWithin(const ObjectSpec& object, const Pose& T_world_object, const Eigen::Vector3d& p, double d);
 // Smallest signed distance from p (world) to the hand primitives posed at T_world_palm.
 double handDistance(const std::vector<HandPrimitive>& hand, const Pose& T_world_palm, const Eigen::Vector3d& p);
 

@@ -1,0 +1,88 @@
+#include "sim/mesh/mesh_file.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "controller/common/fingerprint.h"
+#include "controller/common/input_error.h"
+#include "sim/mesh/mass_properties.h"
+
+namespace handover {
+namespace {
+
+constexpr std::uintmax_t kMaxFileBytes = 256u << 20;
+
+std::string readBytes(const std::string& path, const std::string& source, const std::string& key) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(source, key, "mesh file '" + path + "' not found");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || size > kMaxFileBytes)
+    throw InputError(source, key, "mesh file '" + path + "' is larger than " + std::to_string(kMaxFileBytes >> 20) + " MB");
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (!in) throw InputError(source, key, "cannot read mesh file '" + path + "'");
+  return s.str();
+}
+
+std::string metres(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << v << " m";
+  return s.str();
+}
+
+}  // namespace
+
+LoadedMesh loadMeshFile(const std::string& path, double scale, const std::string& source, const std::string& key) {
+  LoadedMesh out;
+  const std::string bytes = readBytes(path, source, key);
+  out.fingerprint = fnv1a(bytes);
+  const std::string in_file = "mesh file '" + path + "': ";
+  if (bytes.empty()) throw InputError(source, key, in_file + "empty");
+
+  Assimp::Importer importer;
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const std::string hint = std::filesystem::path(path).extension().string();
+  const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(),
+                                                     aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType,
+                                                     hint.empty() ? "" : hint.c_str() + 1);
+  if (!scene) throw InputError(source, key, in_file + "cannot be read: " + importer.GetErrorString());
+  size_t triangles = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) triangles += scene->mMeshes[m]->mNumFaces;
+  if (triangles == 0) throw InputError(source, key, in_file + "has no triangles");
+  if (triangles > static_cast<size_t>(TriangleMesh::kMaxTriangles))
+    throw InputError(source, key, in_file + std::to_string(triangles) + " triangles, more than " +
+                                      std::to_string(TriangleMesh::kMaxTriangles) + ": decimate it first");
+  TriangleMesh& mesh = out.mesh;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* am = scene->mMeshes[m];
+    const int base = static_cast<int>(mesh.vertices.size());
+    for (unsigned v = 0; v < am->mNumVertices; ++v)
+      mesh.vertices.emplace_back(scale * am->mVertices[v].x, scale * am->mVertices[v].y, scale * am->mVertices[v].z);
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+      const aiFace& face = am->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      mesh.faces.emplace_back(base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]);
+    }
+  }
+  out.repairs = weldAndDropCollapsed(mesh);
+  if (const std::string problem = solidProblem(mesh); !problem.empty()) throw InputError(source, key, in_file + problem);
+  const double size = mesh.bounds().diagonal().norm();
+  if (size < kMinObjectSize || size > kMaxObjectSize)
+    throw InputError(source, key, in_file + "scaled by " + std::to_string(scale) + " it is " + metres(size) +
+                                      " across (bounding box diagonal), a hand-held object is " + metres(kMinObjectSize) + " to " +
+                                      metres(kMaxObjectSize) + " (a file in millimetres needs scale: 0.001)");
+  if (massProperties(mesh).volume < 0) {  // wound inward throughout: turn it inside out
+    for (Eigen::Vector3i& f : mesh.faces) std::swap(f[1], f[2]);
+    out.repairs.flipped = true;
+  }
+  return out;
+}
+
+}  // namespace handover
