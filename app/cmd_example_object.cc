@@ -20,8 +20,9 @@ Command addExampleObject(CLI::App& app) {
   auto o = std::make_shared<ExampleObjectOptions>();
   CLI::App* c = app.add_subcommand(
       "example-object",
-      "Writes an example mesh object that the project builds itself: OUT/SHAPE.FORMAT, the object file OUT/SHAPE.yaml "
-      "and the scenario OUT/SHAPE_handover.yaml, then loads the scenario and prints what it made of the mesh.");
+      "Writes an example mesh object that the project builds itself: OUT/SHAPE.FORMAT, the object file OUT/SHAPE.yaml, "
+      "the scenario OUT/SHAPE_handover.yaml and one scenario per holding way (OUT/SHAPE_HOLDING.yaml), then loads the "
+      "scenario and prints what it made of the mesh.");
   c->add_option("--shape", o->shape, "ring, mug or tool")->capture_default_str();
   c->add_option("--format", o->format, "obj, ply or stl")->capture_default_str();
   c->add_option("--holding", o->holding, "the scenario's holding way (default: the object's first)");
@@ -31,7 +32,9 @@ Command addExampleObject(CLI::App& app) {
     const ExampleObjectFiles files = writeExampleObject(o->shape, o->format, o->out, o->holding);
     const Scenario s = loadScenario(files.scenario, scenesDir());
     const ObjectMesh& mesh = *s.object.mesh;
-    std::cout << "wrote " << files.mesh << ", " << files.object << ", " << files.scenario << "\n"
+    std::string per_holding;
+    for (const std::string& f : files.per_holding) per_holding += ", " + f;
+    std::cout << "wrote " << files.mesh << ", " << files.object << ", " << files.scenario << per_holding << "\n"
               << s.object.name << ": " << mesh.surface->faces.size() << " triangles, " << s.object.mass << " kg, "
               << s.object.parts.size() << " convex pieces, " << sampleAntipodalGrasps(s.object).size()
               << " oracle grasps; holdings: " << s.object.holdingNames() << "\n"

@@ -2,6 +2,10 @@
 // convex hulls and the decomposition that keeps a ring's hole and a mug's cavity open.
 #include <gtest/gtest.h>
 
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/scene.h>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -123,6 +127,22 @@ TEST(MeshFile, EveryWrittenFormatLoadsBackTheSameSolid) {
   const LoadedMesh m = loadMeshFile(dir + "/mug_mm.obj", 0.001, "objects/mug.yaml", "mesh");
   EXPECT_TRUE(m.repairs.flipped);
   EXPECT_NEAR(massProperties(m.mesh).volume / volume, 1, 1e-5);
+}
+
+TEST(MeshFile, GltfAndColladaLoadToo) {
+  const std::string dir = tempDir("exported");
+  const TriangleMesh ring = torusMesh();
+  writeMeshFile(ring, dir + "/ring.obj");
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(dir + "/ring.obj", 0);
+  ASSERT_TRUE(scene) << importer.GetErrorString();
+  Assimp::Exporter exporter;
+  for (const auto& [id, file] : {std::pair<std::string, std::string>{"gltf2", "ring.gltf"}, {"collada", "ring.dae"}}) {
+    ASSERT_EQ(exporter.Export(scene, id, dir + "/" + file), AI_SUCCESS) << exporter.GetErrorString();
+    const LoadedMesh m = loadMeshFile(dir + "/" + file, 1.0, "objects/ring.yaml", "mesh");
+    EXPECT_EQ(m.mesh.faces.size(), ring.faces.size()) << file;
+    EXPECT_NEAR(massProperties(m.mesh).volume / massProperties(ring).volume, 1, 1e-5) << file;
+  }
 }
 
 // Every bad file gives an InputError naming the object file, the key and the mesh file.

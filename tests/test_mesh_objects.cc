@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "benchmarks/harness/episode_json.h"
+#include "benchmarks/harness/episode_runner.h"
 #include "benchmarks/harness/perceive.h"
 #include "benchmarks/harness/suite.h"
 #include "controller/common/input_error.h"
@@ -79,6 +80,19 @@ TEST(MeshObjects, LoadWithConvexPiecesInertiaAndGrasps) {
       const Eigen::Vector3d mid = grasps[i].T_object_tcp * Eigen::Vector3d(0, 0, -gripper.padOffset());
       EXPECT_LT(objectDistance(o, Pose::Identity(), mid), 0) << e.shape << " grasp " << i;
       EXPECT_LE(grasps[i].width, gripper.max_width - 0.01);
+    }
+  }
+}
+
+TEST(MeshObjects, EveryHoldingWayOfTheExamplesIsAValidScenario) {
+  for (const Example& e : kExamples) {
+    const ExampleObjectFiles files = writeExampleObject(e.shape, e.format, exampleDir() + "/holdings");
+    ASSERT_EQ(files.per_holding.size(), exampleHoldings(e.shape).size());
+    for (size_t i = 0; i < files.per_holding.size(); ++i) {
+      const Scenario s = loadScenario(files.per_holding[i], kScenes);  // throws if the hold or the pose is bad
+      EXPECT_EQ(s.holding, exampleHoldings(e.shape)[i]);
+      EXPECT_EQ(s.object.holdings[i].name, s.holding);
+      checkScenarioClearOfRobot(s);
     }
   }
 }

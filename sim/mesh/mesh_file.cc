@@ -1,11 +1,13 @@
 #include "sim/mesh/mesh_file.h"
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "controller/common/fingerprint.h"
@@ -30,6 +32,20 @@ std::string readBytes(const std::string& path, const std::string& source, const 
   return s.str();
 }
 
+// The files assimp opens for one import (a glTF's buffers, an OBJ's materials): all are inputs.
+class RecordingIOSystem : public Assimp::DefaultIOSystem {
+ public:
+  explicit RecordingIOSystem(std::set<std::string>& opened) : opened_(opened) {}
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    Assimp::IOStream* stream = Assimp::DefaultIOSystem::Open(file, mode);
+    if (stream) opened_.insert(std::filesystem::absolute(file).lexically_normal().string());
+    return stream;
+  }
+
+ private:
+  std::set<std::string>& opened_;
+};
+
 std::string metres(double v) {
   std::ostringstream s;
   s.precision(3);
@@ -41,18 +57,20 @@ std::string metres(double v) {
 
 LoadedMesh loadMeshFile(const std::string& path, double scale, const std::string& source, const std::string& key) {
   LoadedMesh out;
-  const std::string bytes = readBytes(path, source, key);
-  out.fingerprint = fnv1a(bytes);
   const std::string in_file = "mesh file '" + path + "': ";
-  if (bytes.empty()) throw InputError(source, key, in_file + "empty");
+  if (readBytes(path, source, key).empty()) throw InputError(source, key, in_file + "empty");
 
+  // From the file (not from memory): formats that reference other files (glTF buffers) find them.
   Assimp::Importer importer;
+  std::set<std::string> opened;
+  importer.SetIOHandler(new RecordingIOSystem(opened));  // the importer owns it
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const std::string hint = std::filesystem::path(path).extension().string();
-  const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(),
-                                                     aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType,
-                                                     hint.empty() ? "" : hint.c_str() + 1);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (!scene) throw InputError(source, key, in_file + "cannot be read: " + importer.GetErrorString());
+  opened.insert(std::filesystem::absolute(path).lexically_normal().string());
+  out.fingerprint = kFnvOffset;
+  for (const std::string& file : opened) out.fingerprint = fnv1a(readBytes(file, source, key), out.fingerprint);
   size_t triangles = 0;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) triangles += scene->mMeshes[m]->mNumFaces;
   if (triangles == 0) throw InputError(source, key, in_file + "has no triangles");

@@ -13,7 +13,7 @@ namespace handover {
 struct LoadedMesh {
   TriangleMesh mesh;
   MeshRepairs repairs;
-  std::uint64_t fingerprint = 0;  // of the file's bytes
+  std::uint64_t fingerprint = 0;  // of the bytes of every file the import read (a glTF's buffers too)
 };
 
 constexpr double kMinObjectSize = 0.01, kMaxObjectSize = 1.0;  // m, the bounding box's diagonal

@@ -86,6 +86,12 @@ std::string objectText(const std::string& shape, const std::string& mesh_file) {
 
 }  // namespace
 
+std::vector<std::string> exampleHoldings(const std::string& shape) {
+  if (shape == "ring") return {"upright", "side", "below"};
+  if (shape == "mug") return {"below", "body"};
+  return {"upright", "handle", "lying"};
+}
+
 const std::vector<std::string>& exampleObjectShapes() {
   static const std::vector<std::string> shapes{"ring", "mug", "tool"};
   return shapes;
@@ -102,14 +108,21 @@ ExampleObjectFiles writeExampleObject(const std::string& shape, const std::strin
     throw InputError("example object", format, "unknown format (known: obj, ply, stl)");
   const std::filesystem::path d(dir);
   ExampleObjectFiles files{(d / (shape + "." + format)).string(), (d / (shape + ".yaml")).string(),
-                           (d / (shape + "_handover.yaml")).string()};
-  std::string scenario = "# Hands over the example " + shape + " (written by `handover example-object`).\nobject: " + shape +
-                         ".yaml\n";
-  if (!holding.empty()) scenario += "holding: " + holding + "\n";
-  scenario += "location: center\nseed: 1\n";
-  writeWholeSet({{files.mesh, meshFileBytes(mesh, format)},
-                 {files.object, objectText(shape, shape + "." + format)},
-                 {files.scenario, scenario}});
+                           (d / (shape + "_handover.yaml")).string(), {}};
+  auto scenario = [&](const std::string& way) {
+    std::string text = "# Hands over the example " + shape + " (written by `handover example-object`).\nobject: " + shape +
+                       ".yaml\n";
+    if (!way.empty()) text += "holding: " + way + "\n";
+    return text + "location: center\nseed: 1\n";
+  };
+  std::vector<std::pair<std::filesystem::path, std::string>> out{{files.mesh, meshFileBytes(mesh, format)},
+                                                                 {files.object, objectText(shape, shape + "." + format)},
+                                                                 {files.scenario, scenario(holding)}};
+  for (const std::string& way : exampleHoldings(shape)) {
+    files.per_holding.push_back((d / (shape + "_" + way + ".yaml")).string());
+    out.emplace_back(files.per_holding.back(), scenario(way));
+  }
+  writeWholeSet(out);
   return files;
 }
 
