@@ -50,7 +50,10 @@ float reference(const Mlp& m, const Mlp::Vector& x) {
 class ModelFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    path_ = (fs::temp_directory_path() / "handover_test_model.mlp").string();
+    // One file per test: ctest runs the tests of this fixture in parallel.
+    path_ = (fs::temp_directory_path() /
+             ("handover_test_model_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".mlp"))
+                .string();
     randomNet({9, 64, 64, 64, 64, 64, 1}, "rot6d").save(path_);
   }
   void TearDown() override { fs::remove(path_); }

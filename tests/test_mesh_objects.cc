@@ -6,6 +6,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -18,6 +20,7 @@
 #include "controller/common/input_error.h"
 #include "controller/kinematics/kinematic_chain.h"
 #include "sim/mesh/mass_properties.h"
+#include "sim/mjcf/scene_builder.h"
 #include "sim/mujoco/handover_world.h"
 #include "sim/mujoco/sim_robot.h"
 #include "sim/oracle/antipodal_grasps.h"
@@ -34,12 +37,19 @@ struct Example {
 };
 const Example kExamples[] = {{"ring", "obj"}, {"mug", "ply"}, {"tool", "stl"}};
 
+// One folder per process: ctest runs these tests in parallel, each in its own process.
 std::string exampleDir() {
   static const std::string dir = [] {
-    const std::string d = (std::filesystem::temp_directory_path() / "handover_test_mesh_objects").string();
+    const std::string d =
+        (std::filesystem::temp_directory_path() / ("handover_test_mesh_objects_" + std::to_string(getpid()))).string();
     std::filesystem::remove_all(d);
     std::filesystem::create_directories(d);
     for (const Example& e : kExamples) writeExampleObject(e.shape, e.format, d);
+    struct RemovedAtExit {
+      std::string path;
+      ~RemovedAtExit() { std::filesystem::remove_all(path); }
+    };
+    static const RemovedAtExit cleanup{d};
     return d;
   }();
   return dir;
@@ -171,9 +181,26 @@ TEST(MeshObjects, TheCameraSeesThemAndTheHumanHoldsThemStill) {
   }
 }
 
+// The finger tiles exist in scenes with a mesh object only: other scenes (and the speed yardstick) are
+// exactly as without mesh objects.
+TEST(MeshObjects, OnlyScenesWithAMeshObjectHaveFingerTiles) {
+  EXPECT_EQ(buildSceneMjcf({}).find("_tile"), std::string::npos);
+  auto count = [](World& w) {
+    int tiles = 0;
+    for (int g = 0; g < w.model()->ngeom; ++g) {
+      const char* name = mj_id2name(w.model(), mjOBJ_GEOM, g);
+      tiles += name && std::string(name).find("_tile") != std::string::npos;
+    }
+    return tiles;
+  };
+  EXPECT_EQ(count(HandoverWorld::create(exampleScenario("mug"))->world()), 12);
+  EXPECT_EQ(count(HandoverWorld::create(loadScenario(kScenes + "/scenarios/household_mug.yaml", kScenes))->world()), 0);
+}
+
 struct Handover {
   std::string shape, perception;
 };
+void PrintTo(const Handover& h, std::ostream* os) { *os << h.shape << " with " << h.perception << " perception"; }
 
 class MeshHandover : public ::testing::TestWithParam<Handover> {};
 

@@ -65,7 +65,7 @@ std::string meshObjectMjcf(const ObjectSpec& object, const Pose& T_world_object)
     << "<geom name='object_surface' type='mesh' mesh='object_surface' contype='0' conaffinity='0' rgba='" << rgba(object.rgba)
     << "'/>";
   for (size_t i = 0; i < object.parts.size(); ++i)
-    // contype 3, conaffinity 2: every geom but the finger boxes, and the finger tiles (panda_hardware.cc).
+    // contype 3, conaffinity 2: every geom but the finger boxes, and the finger tiles (addFingerContactTiles).
     x << "<geom name='object_" << i << "' type='mesh' mesh='object_piece_" << i << "' group='3' contype='3' conaffinity='2' rgba='"
       << rgba(object.rgba) << "'/>";
   x << "</body></worldbody></mujoco>";

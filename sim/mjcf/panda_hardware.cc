@@ -24,6 +24,17 @@ void exclude(tinyxml2::XMLElement* contact, const char* a, const char* b) {
   e->SetAttribute("body2", b);
 }
 
+// Finger pads: high friction with torsional friction, so a pinched object neither slides nor spins.
+void padContact(tinyxml2::XMLElement* geom, const PandaServoGains& g) {
+  geom->SetAttribute("friction", (mjcf::num(g.finger_friction) + " 0.02 0.0001").c_str());
+  geom->SetAttribute("condim", 4);
+  // Contact stiffness scales with the light fingers' mass: a short time constant keeps a 40 N grasp
+  // from sinking millimetres into the object.
+  geom->SetAttribute("solref", (mjcf::num(g.finger_solref_timeconst) + " 1").c_str());
+  geom->SetAttribute("solimp", "0.95 0.99 0.001");
+  geom->SetAttribute("priority", 1);  // the pads, not the object, set the contact parameters
+}
+
 }  // namespace
 
 void addPandaHardware(tinyxml2::XMLDocument& doc, const JointLimits& limits,
@@ -72,48 +83,10 @@ void addPandaGripperHardware(tinyxml2::XMLDocument& doc, const PandaServoGains& 
   grip->SetAttribute("biasprm", ("0 " + mjcf::num(-g.gripper_kp) + " " + mjcf::num(-g.gripper_kv)).c_str());
   grip->SetAttribute("forcerange", "-100 100");  // SimRobot narrows it to the commanded grasp force
 
-  // Finger pads: high friction with torsional friction, so a pinched object neither slides nor spins.
-  auto padContact = [&](tinyxml2::XMLElement* geom) {
-    geom->SetAttribute("friction", (mjcf::num(g.finger_friction) + " 0.02 0.0001").c_str());
-    geom->SetAttribute("condim", 4);
-    // Contact stiffness scales with the light fingers' mass: a short time constant keeps a 40 N grasp
-    // from sinking millimetres into the object.
-    geom->SetAttribute("solref", (mjcf::num(g.finger_solref_timeconst) + " 1").c_str());
-    geom->SetAttribute("solimp", "0.95 0.99 0.001");
-    geom->SetAttribute("priority", 1);  // the pads, not the object, set the contact parameters
-  };
   for (const char* finger : {kLeftFinger, kRightFinger}) {
     tinyxml2::XMLElement* body = required(root, "body", finger);
-    std::vector<tinyxml2::XMLElement*> boxes;
-    for (auto* geom = body->FirstChildElement("geom"); geom; geom = geom->NextSiblingElement("geom")) {
-      if (geom->IntAttribute("group") != kCollisionGroup) continue;
-      padContact(geom);
-      if (std::string(geom->Attribute("type") ? geom->Attribute("type") : "") == "box") boxes.push_back(geom);
-    }
-    // Mesh objects collide as convex pieces, and MuJoCo 2.2 makes one contact per convex pair: a pad flat
-    // on a flat facet would hold the object at one wandering point. Against them (contype/conaffinity bit
-    // 2) the finger box is 2 x 3 tiles, one contact each; the whole box keeps every other contact (bit 1).
-    for (tinyxml2::XMLElement* box : boxes) {
-      box->SetAttribute("conaffinity", 0);
-      std::istringstream size_text(box->Attribute("size")), pos_text(box->Attribute("pos") ? box->Attribute("pos") : "0 0 0");
-      Eigen::Vector3d half, pos;
-      size_text >> half.x() >> half.y() >> half.z();
-      pos_text >> pos.x() >> pos.y() >> pos.z();
-      int k = 0;
-      for (int i = 0; i < 2; ++i)
-        for (int j = 0; j < 3; ++j) {
-          tinyxml2::XMLElement* tile = body->InsertNewChildElement("geom");
-          tile->SetAttribute("name", (std::string(finger) + "_tile" + std::to_string(k++)).c_str());
-          tile->SetAttribute("type", "box");
-          tile->SetAttribute("group", kCollisionGroup);
-          tile->SetAttribute("size", mjcf::vec({half.x() / 2, half.y(), half.z() / 3}).c_str());
-          tile->SetAttribute("pos", mjcf::vec(pos + Eigen::Vector3d((i - 0.5) * half.x(), 0, (j - 1) * 2 * half.z() / 3)).c_str());
-          tile->SetAttribute("mass", 0);
-          tile->SetAttribute("contype", 2);
-          tile->SetAttribute("conaffinity", 2);
-          padContact(tile);
-        }
-    }
+    for (auto* geom = body->FirstChildElement("geom"); geom; geom = geom->NextSiblingElement("geom"))
+      if (geom->IntAttribute("group") == kCollisionGroup) padContact(geom, g);
   }
 
   tinyxml2::XMLElement* ft = required(root, "body", kHandBody)->InsertFirstChild(doc.NewElement("site"))->ToElement();
@@ -135,6 +108,39 @@ void addPandaGripperHardware(tinyxml2::XMLDocument& doc, const PandaServoGains& 
 
   // The closed fingers touch by design.
   exclude(mjcf::section(root, "contact"), kLeftFinger, kRightFinger);
+}
+
+void addFingerContactTiles(tinyxml2::XMLDocument& doc, const PandaServoGains& g) {
+  using namespace panda;
+  tinyxml2::XMLElement* root = doc.FirstChildElement("mujoco");
+  for (const char* finger : {kLeftFinger, kRightFinger}) {
+    tinyxml2::XMLElement* body = required(root, "body", finger);
+    std::vector<tinyxml2::XMLElement*> boxes;
+    for (auto* geom = body->FirstChildElement("geom"); geom; geom = geom->NextSiblingElement("geom"))
+      if (geom->IntAttribute("group") == kCollisionGroup && std::string(geom->Attribute("type") ? geom->Attribute("type") : "") == "box")
+        boxes.push_back(geom);
+    for (tinyxml2::XMLElement* box : boxes) {
+      box->SetAttribute("conaffinity", 0);
+      std::istringstream size_text(box->Attribute("size")), pos_text(box->Attribute("pos") ? box->Attribute("pos") : "0 0 0");
+      Eigen::Vector3d half, pos;
+      size_text >> half.x() >> half.y() >> half.z();
+      pos_text >> pos.x() >> pos.y() >> pos.z();
+      int k = 0;
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 3; ++j) {
+          tinyxml2::XMLElement* tile = body->InsertNewChildElement("geom");
+          tile->SetAttribute("name", (std::string(finger) + "_tile" + std::to_string(k++)).c_str());
+          tile->SetAttribute("type", "box");
+          tile->SetAttribute("group", kCollisionGroup);
+          tile->SetAttribute("size", mjcf::vec({half.x() / 2, half.y(), half.z() / 3}).c_str());
+          tile->SetAttribute("pos", mjcf::vec(pos + Eigen::Vector3d((i - 0.5) * half.x(), 0, (j - 1) * 2 * half.z() / 3)).c_str());
+          tile->SetAttribute("mass", 0);
+          tile->SetAttribute("contype", 2);
+          tile->SetAttribute("conaffinity", 2);
+          padContact(tile, g);
+        }
+    }
+  }
 }
 
 }  // namespace handover

@@ -34,5 +34,10 @@ void addPandaHardware(tinyxml2::XMLDocument& doc, const JointLimits& limits,
                       const std::array<std::string, kDof>& joint_names, const PandaServoGains& gains);
 // The hand's part of it alone (gripper drive, pad friction, F/T and TCP sites), for a hand without the arm.
 void addPandaGripperHardware(tinyxml2::XMLDocument& doc, const PandaServoGains& gains);
+// For scenes with a mesh object: mesh objects collide as convex pieces, and MuJoCo 2.2 makes one contact
+// per convex pair, so a pad flat on a facet would hold the object at one wandering point. Against them
+// (contype/conaffinity bit 2) each finger box becomes 2 x 3 tiles, one contact each; the whole box keeps
+// every other contact (bit 1). Not added otherwise: scenes without one stay exactly as they were.
+void addFingerContactTiles(tinyxml2::XMLDocument& doc, const PandaServoGains& gains);
 
 }  // namespace handover

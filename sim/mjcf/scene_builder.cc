@@ -79,6 +79,7 @@ std::string buildSceneMjcf(const SceneConfig& config) {
     appendUrdfRobot(urdf, doc);
     addPandaHardware(doc, chain.limits(), chain.jointNames(), config.servo);
   }
+  if (config.finger_tiles) addFingerContactTiles(doc, config.servo);
   addCamera(root, config.camera);
 
   for (size_t i = 0; i < config.extra_mjcf.size(); ++i) {

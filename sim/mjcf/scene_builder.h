@@ -27,6 +27,7 @@ struct SceneConfig {
   PandaServoGains servo;
   // The Panda's hand alone as a mocap body (grasp trials), instead of the arm on the table.
   bool floating_gripper = false;
+  bool finger_tiles = false;  // the finger pads' contact tiles for mesh objects (addFingerContactTiles)
   std::vector<std::string> extra_mjcf;  // fragments with a <mujoco> root, merged into the scene
 };
 

@@ -14,6 +14,7 @@ std::unique_ptr<HandoverWorld> HandoverWorld::create(const Scenario& scenario, c
   const HumanMotion initial(s);
   const Pose T_world_palm = initial.T_world_palm(0.0);
   SceneConfig config = scene;
+  config.finger_tiles = config.finger_tiles || s.object.mesh.has_value();
   config.extra_mjcf.push_back(objectMjcf(s.object, T_world_palm * s.holdingWay().T_object_palm().inverse()));
   config.extra_mjcf.push_back(humanHandMjcf(s.hand, s.holdingWay().grip, T_world_palm));
   config.extra_mjcf.push_back(gripWeldMjcf());
