@@ -176,6 +176,16 @@ TEST(MeshFile, RefusesMissingEmptyOpenDegenerateHugeAndTooFineMeshes) {
   sliver.faces.push_back({0, 1, 8});
   writeMeshFile(sliver, dir + "/sliver.obj");
   expectRefused(dir + "/sliver.obj", 1, "degenerate");
+  // A PLY face index past the vertices (assimp passes it through), a NaN after a valid vertex (it must not
+  // be welded onto it), and two triangles back to back (closed, but no volume).
+  std::ofstream(dir + "/index.ply") << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                                       "0 0 0\n0.1 0 0\n0 0.1 0\n3 0 1 99\n";
+  expectRefused(dir + "/index.ply", 1, "refers to vertex 99");
+  std::ofstream(dir + "/nan.obj") << "v 0.05 0 0\nv 0 0.05 0\nv 0 0 0.05\nv nan 0 0\nf 1 2 3\nf 1 3 4\nf 1 4 2\nf 2 4 3\n";
+  expectRefused(dir + "/nan.obj", 1, "non-finite");
+  std::ofstream(dir + "/flat.obj") << "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nf 1 2 3\nf 1 3 2\n";
+  expectRefused(dir + "/flat.obj", 1, "not a solid");
   writeMeshFile(cube(0.05), dir + "/cube.stl");
   expectRefused(dir + "/cube.stl", 1000, "across");   // 173 m
   expectRefused(dir + "/cube.stl", 0.01, "across");   // 1.7 mm

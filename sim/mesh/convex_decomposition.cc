@@ -87,7 +87,8 @@ class Voxels {
           }
       }
   }
-  // Samples on every triangle at most half a voxel apart.
+  // Samples on every triangle at most half a voxel apart: m x m / 2 points, m by the longest edge (a mesh
+  // of long slivers costs m^2 per sliver: a known limit, not capped).
   void sampleSurface(const TriangleMesh& mesh) {
     for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
       const Eigen::Vector3d &a = mesh.corner(f, 0), &b = mesh.corner(f, 1), &c = mesh.corner(f, 2);

@@ -22,6 +22,7 @@ std::optional<ConvexHull> runQhull(const std::vector<Eigen::Vector3d>& points, c
   char* log_text = nullptr;
   size_t log_size = 0;
   FILE* log = open_memstream(&log_text, &log_size);
+  if (!log) return std::nullopt;
   qhT qh_storage;
   qhT* qh = &qh_storage;
   qh_zero(qh, log);

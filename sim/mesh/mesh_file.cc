@@ -81,12 +81,20 @@ LoadedMesh loadMeshFile(const std::string& path, double scale, const std::string
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* am = scene->mMeshes[m];
     const int base = static_cast<int>(mesh.vertices.size());
-    for (unsigned v = 0; v < am->mNumVertices; ++v)
-      mesh.vertices.emplace_back(scale * am->mVertices[v].x, scale * am->mVertices[v].y, scale * am->mVertices[v].z);
+    for (unsigned v = 0; v < am->mNumVertices; ++v) {
+      const Eigen::Vector3d p(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z);
+      if (!p.allFinite()) throw InputError(source, key, in_file + "vertex " + std::to_string(v) + " has a non-finite coordinate");
+      mesh.vertices.push_back(scale * p);
+    }
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       const aiFace& face = am->mFaces[f];
       if (face.mNumIndices != 3) continue;
-      mesh.faces.emplace_back(base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]);
+      for (unsigned k = 0; k < 3; ++k)  // some importers (PLY) pass indices through unchecked
+        if (face.mIndices[k] >= am->mNumVertices)
+          throw InputError(source, key, in_file + "face " + std::to_string(f) + " refers to vertex " + std::to_string(face.mIndices[k]) +
+                                            ", there are " + std::to_string(am->mNumVertices));
+      mesh.faces.emplace_back(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
+                              base + static_cast<int>(face.mIndices[2]));
     }
   }
   out.repairs = weldAndDropCollapsed(mesh);
@@ -96,10 +104,16 @@ LoadedMesh loadMeshFile(const std::string& path, double scale, const std::string
     throw InputError(source, key, in_file + "scaled by " + std::to_string(scale) + " it is " + metres(size) +
                                       " across (bounding box diagonal), a hand-held object is " + metres(kMinObjectSize) + " to " +
                                       metres(kMaxObjectSize) + " (a file in millimetres needs scale: 0.001)");
-  if (massProperties(mesh).volume < 0) {  // wound inward throughout: turn it inside out
+  // Inside out as a whole (the enclosed volume negative): turn it. A shell wound inward inside another is
+  // a cavity, and stays.
+  const double volume = massProperties(mesh).volume;
+  if (volume < 0) {
     for (Eigen::Vector3i& f : mesh.faces) std::swap(f[1], f[2]);
     out.repairs.flipped = true;
   }
+  if (std::abs(volume) < kMinVolume)
+    throw InputError(source, key, in_file + "encloses " + std::to_string(std::abs(volume) * 1e9) + " mm^3, less than " +
+                                      std::to_string(kMinVolume * 1e9).substr(0, 4) + " mm^3: not a solid");
   return out;
 }
 

@@ -17,6 +17,7 @@ struct LoadedMesh {
 };
 
 constexpr double kMinObjectSize = 0.01, kMaxObjectSize = 1.0;  // m, the bounding box's diagonal
+constexpr double kMinVolume = 1e-8;  // m^3 (10 mm^3) the mesh must enclose
 
 // Errors are InputError(source, key, reason): `source` and `key` name the entry that named the file (an
 // object file's `mesh`), the reason names the mesh file.

@@ -8,6 +8,8 @@ namespace handover {
 
 MeshRepairs weldAndDropCollapsed(TriangleMesh& mesh) {
   MeshRepairs r;
+  for (const Eigen::Vector3d& v : mesh.vertices)
+    if (!v.allFinite()) return r;  // NaN has no order to weld by: solidProblem refuses the mesh
   std::map<std::tuple<double, double, double>, int> index;
   std::vector<int> remap(mesh.vertices.size());
   std::vector<Eigen::Vector3d> kept;

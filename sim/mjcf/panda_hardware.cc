@@ -120,11 +120,16 @@ void addFingerContactTiles(tinyxml2::XMLDocument& doc, const PandaServoGains& g)
       if (geom->IntAttribute("group") == kCollisionGroup && std::string(geom->Attribute("type") ? geom->Attribute("type") : "") == "box")
         boxes.push_back(geom);
     for (tinyxml2::XMLElement* box : boxes) {
+      if (!box->Attribute("size")) throw InputError("panda model", std::string(finger) + " collision box", "has no size");
       box->SetAttribute("conaffinity", 0);
-      std::istringstream size_text(box->Attribute("size")), pos_text(box->Attribute("pos") ? box->Attribute("pos") : "0 0 0");
+      std::istringstream size_text(box->Attribute("size")), pos_text(box->Attribute("pos") ? box->Attribute("pos") : "0 0 0"),
+          quat_text(box->Attribute("quat") ? box->Attribute("quat") : "1 0 0 0");
       Eigen::Vector3d half, pos;
+      Eigen::Quaterniond q;
       size_text >> half.x() >> half.y() >> half.z();
       pos_text >> pos.x() >> pos.y() >> pos.z();
+      quat_text >> q.w() >> q.x() >> q.y() >> q.z();
+      q.normalize();
       int k = 0;
       for (int i = 0; i < 2; ++i)
         for (int j = 0; j < 3; ++j) {
@@ -133,7 +138,8 @@ void addFingerContactTiles(tinyxml2::XMLDocument& doc, const PandaServoGains& g)
           tile->SetAttribute("type", "box");
           tile->SetAttribute("group", kCollisionGroup);
           tile->SetAttribute("size", mjcf::vec({half.x() / 2, half.y(), half.z() / 3}).c_str());
-          tile->SetAttribute("pos", mjcf::vec(pos + Eigen::Vector3d((i - 0.5) * half.x(), 0, (j - 1) * 2 * half.z() / 3)).c_str());
+          tile->SetAttribute("pos", mjcf::vec(pos + q * Eigen::Vector3d((i - 0.5) * half.x(), 0, (j - 1) * 2 * half.z() / 3)).c_str());
+          tile->SetAttribute("quat", mjcf::quat(q).c_str());  // the box's own axes
           tile->SetAttribute("mass", 0);
           tile->SetAttribute("contype", 2);
           tile->SetAttribute("conaffinity", 2);

@@ -24,19 +24,17 @@ std::shared_ptr<const Decomposed> decomposeCached(const std::string& path, doubl
                                                   const std::string& source, const std::string& key) {
   static std::mutex mutex;
   static std::map<std::string, std::shared_ptr<const Decomposed>> cache;
+  std::lock_guard<std::mutex> lock(mutex);  // held throughout: one decomposition per mesh, however many threads load it
   auto d = std::make_shared<Decomposed>();
   d->loaded = loadMeshFile(path, scale, source, key);  // reads the bytes each time: the cache key is their hash
   std::ostringstream id;
   id.precision(17);
   id << fingerprintHex(d->loaded.fingerprint) << ' ' << scale << ' ' << c.voxels << ' ' << c.min_resolution << ' '
      << c.max_resolution << ' ' << c.max_pieces << ' ' << c.min_gap;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (const auto it = cache.find(id.str()); it != cache.end()) return it->second;
-  }
+  if (const auto it = cache.find(id.str()); it != cache.end()) return it->second;
   d->mass = massProperties(d->loaded.mesh);
   for (ConvexHull& h : convexDecomposition(d->loaded.mesh, c)) d->pieces.push_back(std::make_shared<const ConvexHull>(std::move(h)));
-  std::lock_guard<std::mutex> lock(mutex);
+  if (d->pieces.empty()) throw InputError(source, key, "mesh file '" + path + "': no convex piece could be built from it");
   return cache.emplace(id.str(), std::move(d)).first->second;
 }
 
@@ -53,9 +51,9 @@ void readMeshObject(const YamlReader& r, ObjectSpec& spec) {
   DecompositionConfig dc;
   if (r.has("decomposition")) {
     const YamlReader d = r.child("decomposition");
-    d.read("voxels", dc.voxels, 1000, 2000000);
-    d.read("min_resolution", dc.min_resolution, 8, 512);
-    d.read("max_resolution", dc.max_resolution, dc.min_resolution, 512);
+    d.read("voxels", dc.voxels, 1000, 1000000);
+    d.read("min_resolution", dc.min_resolution, 8, 128);
+    d.read("max_resolution", dc.max_resolution, dc.min_resolution, 256);
     d.read("max_pieces", dc.max_pieces, 1, 64);
     d.read("min_gap", dc.min_gap, 1, 64);
     d.finish();
