@@ -19,12 +19,18 @@ namespace {
 
 constexpr std::uintmax_t kMaxFileBytes = 256u << 20;
 
-std::string readBytes(const std::string& path, const std::string& source, const std::string& key) {
+// The file's size, after checking that it exists and is not too large.
+std::uintmax_t checkedSize(const std::string& path, const std::string& source, const std::string& key) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(source, key, "mesh file '" + path + "' not found");
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec || size > kMaxFileBytes)
     throw InputError(source, key, "mesh file '" + path + "' is larger than " + std::to_string(kMaxFileBytes >> 20) + " MB");
+  return size;
+}
+
+std::string readBytes(const std::string& path, const std::string& source, const std::string& key) {
+  checkedSize(path, source, key);
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
@@ -58,7 +64,7 @@ std::string metres(double v) {
 LoadedMesh loadMeshFile(const std::string& path, double scale, const std::string& source, const std::string& key) {
   LoadedMesh out;
   const std::string in_file = "mesh file '" + path + "': ";
-  if (readBytes(path, source, key).empty()) throw InputError(source, key, in_file + "empty");
+  if (checkedSize(path, source, key) == 0) throw InputError(source, key, in_file + "empty");
 
   // From the file (not from memory): formats that reference other files (glTF buffers) find them.
   Assimp::Importer importer;

@@ -7,11 +7,14 @@
 #include "sim/scenario/shape_distance.h"
 
 namespace handover {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
 
 std::vector<ObjectGrasp> sampleMeshGrasps(const ObjectSpec& object, const GripperGeometry& gripper, const GraspSamplingConfig& c) {
   const TriangleMesh& mesh = *object.mesh->surface;
   const std::vector<Eigen::Vector3d> open = gripper.surfacePoints(gripper.max_width);
-  const double cos_cone = std::cos(kMeshGraspFrictionConeDeg * 3.14159265358979323846 / 180);
+  const double cos_cone = std::cos(kMeshGraspFrictionConeDeg * kPi / 180);
   const double max_depth = c.depths.empty() ? 0.0 : *std::max_element(c.depths.begin(), c.depths.end());
   const double max_width = gripper.max_width - c.stroke_margin;
 
@@ -79,7 +82,7 @@ std::vector<ObjectGrasp> sampleMeshGrasps(const ObjectSpec& object, const Grippe
     // Approach directions perpendicular to the closing line n.
     const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
     for (int a = 0; a < c.around; ++a) {
-      const double phi = 2 * 3.14159265358979323846 * a / c.around;
+      const double phi = 2 * kPi * a / c.around;
       const Eigen::Vector3d approach = std::cos(phi) * e1 + std::sin(phi) * e2;
       const std::optional<RayHit> behind = castRay(mesh, centre, -approach, 0);
       if (!behind || behind->t > max_depth) continue;

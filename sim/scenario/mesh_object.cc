@@ -72,7 +72,6 @@ void readMeshObject(const YamlReader& r, ObjectSpec& spec) {
                             " cm^3; a hand-held object is 0.001-5 kg");
   }
   mesh.surface = std::shared_ptr<const TriangleMesh>(d, &d->loaded.mesh);
-  mesh.repairs = d->loaded.repairs;
   mesh.centre_of_mass = d->mass.centroid;
   mesh.inertia = d->mass.inertia * (spec.mass / volume);
   for (const std::shared_ptr<const ConvexHull>& h : d->pieces) {

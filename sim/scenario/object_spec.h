@@ -12,7 +12,6 @@
 
 #include "controller/common/types.h"
 #include "sim/mesh/convex_hull.h"
-#include "sim/mesh/mesh_repair.h"
 #include "sim/mesh/triangle_mesh.h"
 
 namespace handover {
@@ -54,7 +53,6 @@ struct ObjectMesh {
   std::shared_ptr<const TriangleMesh> surface;  // object frame, metres
   Eigen::Vector3d centre_of_mass = Eigen::Vector3d::Zero();
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // kg m^2, about the centre of mass, object axes
-  MeshRepairs repairs;
 };
 
 struct ObjectSpec {
