@@ -13,7 +13,7 @@ namespace handover::cli {
 
 namespace {
 struct RunOptions {
-  std::string scenario, method, out, record, config, perception, protocol, reachability, contact;
+  std::string scenario, method, out, record, record_frames, config, perception, protocol, reachability, contact;
   int seed = 1;
 };
 }  // namespace
@@ -27,6 +27,8 @@ Command addRun(CLI::App& app) {
   c->add_option("--seed", o->seed, "episode seed")->capture_default_str()->check(CLI::Range(0, 1 << 30));
   c->add_option("--out", o->out, "folder for episode.json");
   c->add_option("--record", o->record, "MP4 video of the episode from the viewer camera");
+  c->add_option("--record-frames", o->record_frames, "folder for every camera frame the vision stack saw, with its time, "
+                                                   "the robot's joints and the body tracker's outputs (replayed by `handover robot --frames`)");
   c->add_option("--config", o->config, "run configuration (YAML; `handover config` lists every key)");
   c->add_option("--perception", o->perception, "vision (the rendered camera) or oracle (simulator truth); default: "
                                                "the configuration's")
@@ -52,6 +54,11 @@ Command addRun(CLI::App& app) {
       checkWritableDir(p.has_parent_path() ? p.parent_path() : std::filesystem::path("."));
     }
     if (!o->out.empty()) checkWritableDir(o->out);
+    if (!o->record_frames.empty()) {
+      if (config.perception != "vision") throw UsageError("--record-frames needs --perception vision: the oracle has no camera");
+      checkWritableDir(o->record_frames);
+      options.record_frames_dir = o->record_frames;
+    }
     const EpisodeResult result = runEpisode(scenario, o->method, static_cast<uint64_t>(o->seed), config, options);
     if (!o->out.empty()) writeWhole(std::filesystem::path(o->out) / "episode.json", toJson(result).dump(2) + "\n");
     std::cout << summaryLine(result) << "\n";

@@ -23,6 +23,7 @@ Command addPerceive(CLI::App& app);  // the vision stack on one frame
 Command addConfig(CLI::App& app);    // every configuration key as YAML
 Command addFeasibility(CLI::App& app);  // whether any grasp of a scenario can be reached
 Command addExampleObject(CLI::App& app);  // an example mesh object, its object file and a scenario
+Command addRobot(CLI::App& app);     // the real-robot program (mock or libfranka backend) on recorded frames
 
 // `handover train ARGS`: runs handover-train ARGS from this program's folder (exit 2 if it was not built).
 int runTrainer(int argc, char** argv);

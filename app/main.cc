@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
   std::map<const CLI::App*, cli::Command> commands;
   std::string known;  // in the order of --help
-  for (auto add : {cli::addRun, cli::addBench, cli::addSweep, cli::addVideo, cli::addRender, cli::addPerceive, cli::addReach, cli::addFeasibility, cli::addReachability, cli::addContactEval, cli::addExampleObject, cli::addFk, cli::addConfig}) {
+  for (auto add : {cli::addRun, cli::addBench, cli::addSweep, cli::addVideo, cli::addRender, cli::addPerceive, cli::addReach, cli::addFeasibility, cli::addReachability, cli::addContactEval, cli::addExampleObject, cli::addRobot, cli::addFk, cli::addConfig}) {
     cli::Command command = add(app);
     const CLI::App* sub = app.get_subcommands([](CLI::App*) { return true; }).back();
     commands[sub] = std::move(command);

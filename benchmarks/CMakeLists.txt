@@ -13,7 +13,7 @@ add_library(handover_harness harness/episode_config.cc harness/episode_json.cc h
   harness/episode_runner.cc harness/feasibility.cc
   harness/motion_metrics.cc harness/progress_line.cc harness/stats.cc harness/bootstrap.cc harness/suite.cc harness/sweep_spec.cc harness/sweep.cc harness/handoversim_summary.cc harness/reachability_dataset.cc harness/rank_metrics.cc harness/contact_dataset.cc harness/contact_metrics.cc harness/contact_evaluation.cc)
 target_include_directories(handover_harness PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(handover_harness PUBLIC handover_version handover_learned handover_oracle handover_sensors handover_vision handover_sim handover_pipeline handover_frame_io
+target_link_libraries(handover_harness PUBLIC handover_version handover_learned handover_oracle handover_sensors handover_vision handover_sim handover_pipeline handover_frame_io handover_frame_replay
   nlohmann_json::nlohmann_json)
 
 # The yardstick (BM_RobotScenePhysicsStep) and the report of every benchmark in its units.

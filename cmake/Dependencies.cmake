@@ -26,4 +26,12 @@ set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "$
 
 # libtorch (Debian's libtorch-dev): only the trainer (app/train) and its test link it. Found here, at the
 # top, because its imported targets are visible only below the directory that finds them.
+# The real-robot backend, only where libfranka is installed (it is not a Debian package: README
+# "On a real Panda" builds it from source; pass -DCMAKE_PREFIX_PATH=/opt/libfranka or wherever it went).
+find_package(Franka 0.9 QUIET)
+if(Franka_FOUND)
+  message(STATUS "libfranka ${Franka_VERSION}: building the libfranka backend")
+else()
+  message(STATUS "libfranka not found: `handover robot` has the mock backend only")
+endif()
 find_package(Torch QUIET)

@@ -16,12 +16,19 @@ add_library(handover_robot robot/command_validator.cc robot/robot_hardware.cc ro
   robot/acceleration_integrator.cc)
 target_link_libraries(handover_robot PUBLIC handover_kinematics)
 
+# The libfranka backend (a Panda through the FCI), only where libfranka is installed.
+if(Franka_FOUND)
+  add_library(handover_franka robot/franka/franka_robot.cc)
+  target_link_libraries(handover_franka PUBLIC handover_robot Franka::Franka)
+  target_compile_definitions(handover_franka PUBLIC HANDOVER_HAVE_FRANKA)
+endif()
+
 # The robot as link spheres.
 add_library(handover_collision collision/collision_model.cc)
 target_link_libraries(handover_collision PUBLIC handover_kinematics)
 
 # The sampling-based MPC.
-add_library(handover_mpc mpc/mpc_controller.cc mpc/cost_factory.cc mpc/mpc_config.cc mpc/mpc_goals.cc mpc/mppi.cc
+add_library(handover_mpc mpc/mpc_controller.cc mpc/step_planner.cc mpc/threaded_step_planner.cc mpc/cost_factory.cc mpc/mpc_config.cc mpc/mpc_goals.cc mpc/mppi.cc
   mpc/rollout_kinematics.cc mpc/worker_pool.cc)
 target_link_libraries(handover_mpc PUBLIC handover_collision handover_robot)
 # The rollout's lanes: -fno-math-errno lets sqrt vectorise; SIMD code is checked against the double reference.
@@ -41,5 +48,5 @@ add_library(handover_motion motion/branch_guide.cc motion/line_proposal.cc motio
 target_link_libraries(handover_motion PUBLIC handover_mpc handover_task)
 
 # The handover pipeline: methods and the wiring of task, selection and motion.
-add_library(handover_pipeline pipeline/handover_pipeline.cc pipeline/hand_obstacle_model.cc pipeline/methods.cc pipeline/pipeline_config.cc)
+add_library(handover_pipeline pipeline/handover_pipeline.cc pipeline/hand_obstacle_model.cc pipeline/methods.cc pipeline/pipeline_config.cc pipeline/speed_scale.cc)
 target_link_libraries(handover_pipeline PUBLIC handover_motion handover_task handover_learned)

@@ -13,3 +13,7 @@ add_library(handover_vision vision/cloud_filter.cc vision/cloud_grasp_sampler.cc
   vision/hand_object_segmenter.cc vision/hand_region.cc vision/object_axes.cc vision/rigid_icp.cc vision/robot_body_model.cc vision/vision_stack.cc
   vision/voxel_index.cc)
 target_link_libraries(handover_vision PUBLIC handover_perception handover_kinematics)
+
+# Recorded frames: written by the simulator's episodes, played back into the real-robot program.
+add_library(handover_frame_replay replay/frame_recording.cc)
+target_link_libraries(handover_frame_replay PUBLIC handover_perception PRIVATE nlohmann_json::nlohmann_json)

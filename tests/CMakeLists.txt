@@ -104,3 +104,24 @@ if(TARGET handover_torch_mlp)
 endif()
 handover_test(test_mesh handover_mesh assimp::assimp)
 handover_test(test_mesh_objects handover_harness)
+handover_test(test_robot_program nlohmann_json::nlohmann_json)
+target_compile_definitions(test_robot_program PRIVATE HANDOVER_CLI="$<TARGET_FILE:handover>")
+add_dependencies(test_robot_program handover)
+handover_test(test_robot_session handover_robot_program)
+
+# The libfranka backend, only where libfranka is installed; with HANDOVER_LIBFRANKA_SOURCE_DIR (its source
+# tree) also against libfranka's own mock of the robot's network protocol (test/mock_server.cpp).
+if(TARGET handover_franka)
+  handover_test(test_franka_backend handover_franka)
+  set(HANDOVER_LIBFRANKA_SOURCE_DIR "" CACHE PATH "libfranka's source tree, for its mock server (optional)")
+  if(HANDOVER_LIBFRANKA_SOURCE_DIR AND EXISTS "${HANDOVER_LIBFRANKA_SOURCE_DIR}/test/mock_server.cpp")
+    find_package(Poco REQUIRED COMPONENTS Net Foundation)
+    target_sources(test_franka_backend PRIVATE "${HANDOVER_LIBFRANKA_SOURCE_DIR}/test/mock_server.cpp")
+    target_include_directories(test_franka_backend PRIVATE "${HANDOVER_LIBFRANKA_SOURCE_DIR}/test"
+      "${HANDOVER_LIBFRANKA_SOURCE_DIR}/src" "${HANDOVER_LIBFRANKA_SOURCE_DIR}/common/include")
+    target_compile_definitions(test_franka_backend PRIVATE HANDOVER_FRANKA_MOCK_SERVER)
+    # libfranka's own test code, compiled as it compiles it.
+    set_source_files_properties("${HANDOVER_LIBFRANKA_SOURCE_DIR}/test/mock_server.cpp" PROPERTIES COMPILE_OPTIONS "-w")
+    target_link_libraries(test_franka_backend PRIVATE Poco::Net Poco::Foundation)
+  endif()
+endif()

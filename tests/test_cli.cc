@@ -131,6 +131,7 @@ TEST(Cli, EverySubcommandAnswersHelpWithItsOptions) {
       {"reachability", {"--poses", "--out"}},
       {"contact-eval", {"--seed", "=1000", "--samples", "--out", "--model", "--probability", "--windows"}},
       {"example-object", {"--shape", "=mug", "--format", "=obj", "--holding", "--out"}},
+      {"robot", {"--backend", "=mock", "--robot-ip", "--frames", "--method", "--out", "--config", "--speed-scale", "--dry-run", "--realtime", "--mock-object-width"}},
       {"fk", {"--q"}},
       {"config", {"--config"}}};
   for (const auto& [command, options] : expected) {
@@ -145,7 +146,7 @@ TEST(Cli, EverySubcommandAnswersHelpWithItsOptions) {
   EXPECT_NE(top.out.find("Exit codes: 0 success, 1 the handover failed"), std::string::npos) << top.out;
   const Result unknown = run("simulate --scenario x");
   EXPECT_EQ(unknown.code, 2);
-  EXPECT_NE(unknown.out.find("unknown command 'simulate' (known: run, bench, sweep, video, render, perceive, reach, feasibility, reachability, contact-eval, example-object, fk, config"), std::string::npos)
+  EXPECT_NE(unknown.out.find("unknown command 'simulate' (known: run, bench, sweep, video, render, perceive, reach, feasibility, reachability, contact-eval, example-object, robot, fk, config"), std::string::npos)
       << unknown.out;
 }
 

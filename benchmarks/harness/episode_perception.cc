@@ -79,7 +79,8 @@ class OracleEpisodePerception final : public EpisodePerception {
 class VisionEpisodePerception final : public EpisodePerception {
  public:
   VisionEpisodePerception(const EpisodeConfig& c, HandoverWorld& world, SimRobot& robot, const std::string& camera,
-                          const UrdfModel& urdf, const std::vector<std::string>& joints, uint64_t tracker_seed, bool measure)
+                          const UrdfModel& urdf, const std::vector<std::string>& joints, uint64_t tracker_seed, bool measure,
+                          FrameRecorder* recorder)
       : world_(world),
         robot_(robot),
         camera_(world.world(), camera, c.camera_width, c.camera_height, RenderOptions{measure, false}),
@@ -94,7 +95,8 @@ class VisionEpisodePerception final : public EpisodePerception {
         ms_segmentation_(ms_["segmentation"]),
         ms_cloud_(ms_["point_cloud"]),
         ms_grasps_(ms_["grasp_generation"]),
-        region_(c.vision.segmentation.region) {}
+        region_(c.vision.segmentation.region),
+        recorder_(recorder) {}
 
   void tick(long k, const RobotState& state, HandoverPipeline& pipeline) override {
     const double t = state.time;
@@ -116,11 +118,14 @@ class VisionEpisodePerception final : public EpisodePerception {
     HandObservation hand;
     while (hand_queue_.pop(k, hand)) {
       pipeline.onHand(hand);
+      if (recorder_) recorder_->addHand(hand, t);
       if (hand.time > latest_hand_.time) latest_hand_ = hand;
     }
     if (segmentation_.due(k)) {
       auto segmented = std::make_shared<SegmentedFrame>();
-      vision_.segment(frame_, state.q, robot_.readOnce().width, latest_hand_, *segmented);
+      const double width = robot_.readOnce().width;
+      if (recorder_) recorder_->addFrame(frame_, {state.q, width});
+      vision_.segment(frame_, state.q, width, latest_hand_, *segmented);
       ms_segmentation_.push_back(vision_.lastTimings().segmentation);
       if (measure_ && latest_hand_.tracked) {
         const GroundTruthMasks truth = groundTruthMasks(world_.world(), frame_);
@@ -158,6 +163,7 @@ class VisionEpisodePerception final : public EpisodePerception {
   std::vector<double>&ms_render_, &ms_tracking_, &ms_segmentation_, &ms_cloud_, &ms_grasps_;
   RgbdFrame frame_;
   HandRegionConfig region_;
+  FrameRecorder* recorder_;
   HandObservation latest_hand_;
   std::shared_ptr<SegmentedFrame> latest_segmented_;
   DelayedQueue<HandObservation> hand_queue_;
@@ -170,7 +176,8 @@ class VisionEpisodePerception final : public EpisodePerception {
 
 std::unique_ptr<EpisodePerception> makeEpisodePerception(const EpisodeConfig& config, HandoverWorld& world, SimRobot& robot,
                                                          const std::string& camera_name, uint64_t tracker_seed,
-                                                         uint64_t grasp_seed, bool measure_segmentation) {
+                                                         uint64_t grasp_seed, bool measure_segmentation,
+                                                         FrameRecorder* recorder) {
   if (config.perception == "oracle")
     return std::make_unique<OracleEpisodePerception>(config, world, robot.period(), tracker_seed, grasp_seed);
   static const UrdfModel urdf = loadUrdfFile(pandaUrdfPath(scenesDir()));
@@ -179,7 +186,7 @@ std::unique_ptr<EpisodePerception> makeEpisodePerception(const EpisodeConfig& co
     return std::vector<std::string>(names.begin(), names.end());
   }();
   return std::make_unique<VisionEpisodePerception>(config, world, robot, camera_name, urdf, joints, tracker_seed,
-                                                   measure_segmentation);
+                                                   measure_segmentation, recorder);
 }
 
 }  // namespace handover

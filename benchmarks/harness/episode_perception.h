@@ -8,6 +8,7 @@
 
 #include "benchmarks/harness/episode_config.h"
 #include "controller/pipeline/handover_pipeline.h"
+#include "perception/replay/frame_recording.h"
 #include "sim/mujoco/handover_world.h"
 #include "sim/mujoco/sim_robot.h"
 
@@ -41,9 +42,11 @@ class EpisodePerception {
 };
 
 // The perception the configuration names (episode.perception: vision | oracle); the seeds derive from
-// the episode's. `world` and `robot` must outlive it.
+// the episode's. `world` and `robot` (and `recorder`) must outlive it. Vision hands `recorder` every
+// frame it segments and every body-tracking output it delivers.
 std::unique_ptr<EpisodePerception> makeEpisodePerception(const EpisodeConfig& config, HandoverWorld& world, SimRobot& robot,
                                                          const std::string& camera_name, uint64_t tracker_seed,
-                                                         uint64_t grasp_seed, bool measure_segmentation = false);
+                                                         uint64_t grasp_seed, bool measure_segmentation = false,
+                                                         FrameRecorder* recorder = nullptr);
 
 }  // namespace handover

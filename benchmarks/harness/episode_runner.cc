@@ -14,6 +14,7 @@
 #include "benchmarks/harness/program_version.h"
 #include "controller/collision/collision_model.h"
 #include "controller/common/fingerprint.h"
+#include "controller/common/input_error.h"
 #include "controller/common/scoped_timer.h"
 #include "controller/geometry/primitive_distance.h"
 #include "controller/pipeline/handover_pipeline.h"
@@ -115,9 +116,15 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   robot.activate();
   const double dt = robot.period();
 
+  std::optional<FrameRecorder> recorder;
+  if (!options.record_frames_dir.empty()) {
+    if (config.perception != "vision")
+      throw InputError("--record-frames", "perception", "frames are recorded only with perception vision (the oracle has no camera)");
+    recorder.emplace(options.record_frames_dir);
+  }
   const std::unique_ptr<EpisodePerception> perception = makeEpisodePerception(
       config, *handover, robot, scene.camera.name, streamSeed(seed, scenario.seed, 2), streamSeed(seed, scenario.seed, 1),
-      options.measure_segmentation);
+      options.measure_segmentation, recorder ? &*recorder : nullptr);
 
   PipelineScene known;
   known.table = boxObstacleFromGeom(world, "table_top");
@@ -280,6 +287,9 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   }
   if (!result.success && result.failure.empty()) result.failure = "timeout";
   if (video) video->finish();
+  if (recorder)
+    recorder->finish({known.table, known.camera}, "scenario " + scenario.name + ", method " + method.name + ", seed " +
+                                                      std::to_string(seed) + ", " + programVersion());
 
   const double t0 = handover->human().motion().handoverPoseTime();
   const TaskTimes& times = task.times();

@@ -82,6 +82,9 @@ struct EpisodeOptions {
   // Vision: also render the renderer's segmentation of every frame and measure the masks against it
   // (a second render pass; for the perception benchmark, not for timing).
   bool measure_segmentation = false;
+  // Vision: every frame the vision stack saw and every body-tracking output, written to this folder
+  // (frame_recording.h) for `handover robot --frames`; empty: none.
+  std::string record_frames_dir;
 };
 
 // Throws InputError (the scenario file, the key) if the scenario's hand or object, at the handover pose,

@@ -25,6 +25,12 @@ class KinematicChain {
   int frameIndex(const std::string& link_name) const;  // throws InputError for an unknown link
   const std::array<std::string, kDof>& jointNames() const { return joint_names_; }
   const JointLimits& limits() const { return limits_; }
+  // The same chain with other limits (a real robot run at a fraction of its speed).
+  KinematicChain withLimits(const JointLimits& limits) const {
+    KinematicChain c = *this;
+    c.limits_ = limits;
+    return c;
+  }
 
   // Fixed offset from the previous frame to this frame's joint, then rotation about `axis` by q[joint]
   // (joint -1: a fixed joint).

@@ -26,6 +26,9 @@ class MotionPolicy {
   // True after the update that found no configuration reaching any of the pose goals (a policy that checks):
   // the task gives up on them instead of waiting for its stall watch.
   virtual bool goalsUnreachable() const { return false; }
+  // A policy that plans in its own thread: control steps whose plan was late, in a row now and in all.
+  virtual int lateStepsInARow() const { return 0; }
+  virtual int lateSteps() const { return 0; }
 };
 
 }  // namespace handover

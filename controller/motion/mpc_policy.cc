@@ -7,8 +7,8 @@ namespace handover {
 MpcPolicy::MpcPolicy(Mppi& mppi, const KinematicChain& chain, const CollisionModel& collision,
                      const ReactiveConfig& line_config, const LineProposalConfig& proposal,
                      const BranchGuideConfig& guide, double line_in_m, double occlusion_radius, const Vec7& q_home,
-                     double robot_period)
-    : mpc_(mppi, chain.limits(), robot_period), line_(chain, line_config, q_home, robot_period),
+                     double robot_period, PlannerThreading threading)
+    : mpc_(mppi, chain.limits(), robot_period, threading), line_(chain, line_config, q_home, robot_period),
       guide_(chain, collision, guide, line_in_m, occlusion_radius) {
   mpc_.setProposer(lineProposer(chain, mppi.config().dt, proposal));
 }

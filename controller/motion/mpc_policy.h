@@ -16,12 +16,15 @@ class MpcPolicy final : public MotionPolicy {
   // `mppi`, `chain` and `collision` must outlive the policy.
   MpcPolicy(Mppi& mppi, const KinematicChain& chain, const CollisionModel& collision, const ReactiveConfig& line_config,
             const LineProposalConfig& proposal, const BranchGuideConfig& guide, double line_in_m,
-            double occlusion_radius, const Vec7& q_home, double robot_period);
+            double occlusion_radius, const Vec7& q_home, double robot_period,
+            PlannerThreading threading = PlannerThreading::kInline);
   void reset(const RobotState& state) override;
   JointVelocities update(const RobotState& state, const MotionRequest& request, const MotionObstacles& obstacles) override;
   int mpcIterations() const { return mpc_.iterations(); }
   const BranchGuide& guide() const { return guide_; }
   bool goalsUnreachable() const override { return guide_.unreachable(); }
+  int lateStepsInARow() const override { return mpc_.lateStepsInARow(); }
+  int lateSteps() const override { return mpc_.lateSteps(); }
 
  private:
   MpcController mpc_;

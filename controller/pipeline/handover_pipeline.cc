@@ -42,7 +42,7 @@ std::unique_ptr<ContactDetector> makeContactDetector(const ContactConfig& c) {
 
 HandoverPipeline::HandoverPipeline(const PipelineConfig& config, const Method& method, const KinematicChain& chain,
                                    const CollisionModel& collision, RobotHardware& robot, Gripper& gripper,
-                                   const PipelineScene& scene, std::uint64_t seed)
+                                   const PipelineScene& scene, std::uint64_t seed, PlannerThreading threading)
     : config_(config),
       method_(method),
       robot_(robot),
@@ -65,7 +65,7 @@ HandoverPipeline::HandoverPipeline(const PipelineConfig& config, const Method& m
     policy_ = std::make_unique<MpcPolicy>(*mppi_, chain, collision, config.reactive, config.proposal, config.branch_guide,
                                           config.task.standoff_m,
                                           config.costs.occlusion.enabled ? config.costs.occlusion.params.radius : -1.0,
-                                          q_home, dt);
+                                          q_home, dt, threading);
   } else if (method.motion == Motion::rmpflow) {
     policy_ = std::make_unique<RmpflowPolicy>(chain, collision, config.rmpflow, config.reactive, q_home, dt);
   } else {
@@ -80,6 +80,10 @@ HandoverPipeline::HandoverPipeline(const PipelineConfig& config, const Method& m
 }
 
 HandoverPipeline::~HandoverPipeline() = default;
+
+void HandoverPipeline::reserveComputeTimes(size_t calls) {
+  for (auto& [module, samples] : compute_ms_) samples.reserve(calls);
+}
 
 void HandoverPipeline::onHand(const HandObservation& hand) {
   task_->onHand(hand);

@@ -16,6 +16,7 @@
 
 #include "controller/collision/collision_model.h"
 #include "controller/motion/motion_policy.h"
+#include "controller/mpc/mpc_controller.h"
 #include "controller/pipeline/methods.h"
 #include "controller/pipeline/pipeline_config.h"
 #include "controller/robot/gripper.h"
@@ -41,7 +42,7 @@ class HandoverPipeline {
   // Throws InputError if the configured place pose cannot be reached.
   HandoverPipeline(const PipelineConfig& config, const Method& method, const KinematicChain& chain,
                    const CollisionModel& collision, RobotHardware& robot, Gripper& gripper, const PipelineScene& scene,
-                   std::uint64_t seed);
+                   std::uint64_t seed, PlannerThreading threading = PlannerThreading::kInline);
   ~HandoverPipeline();
   HandoverPipeline(const HandoverPipeline&) = delete;
   HandoverPipeline& operator=(const HandoverPipeline&) = delete;
@@ -57,8 +58,13 @@ class HandoverPipeline {
   const TaskStateMachine& task() const { return *task_; }
   const MotionRequest& lastRequest() const { return request_; }
   const MotionObstacles& obstacles() const { return obstacles_; }
+  // The motion's plans that were late (threaded MPC only): in a row now, and in all.
+  int lateStepsInARow() const { return policy_->lateStepsInARow(); }
+  int lateSteps() const { return policy_->lateSteps(); }
   // Wall-clock ms of every call, per module: grasp_selection, task, motion_mpc, motion_rmpflow or motion_attractor.
   const std::map<std::string, std::vector<double>>& computeTimes() const { return compute_ms_; }
+  // Room for this many calls per module, so that a real robot's 1 kHz loop does not reallocate them.
+  void reserveComputeTimes(size_t calls);
 
  private:
   PipelineConfig config_;

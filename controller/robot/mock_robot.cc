@@ -19,8 +19,10 @@ void MockRobot::measure(RobotState& s) {
 }
 
 void MockRobot::applySetpoint(const Vec7& q_d, const Vec7& dq_d) {
-  q_ = q_d;
-  dq_ = dq_d;
+  if (!dryRun()) {
+    q_ = q_d;
+    dq_ = dq_d;
+  }
   // activate() sets the first setpoint at the current time; every later one is one period on.
   if (!first_setpoint_) time_ += period();
   first_setpoint_ = false;

@@ -1,6 +1,7 @@
 #pragma once
 // Mock backend: every accepted command is mirrored to the measured state at once, and the TCP pose comes
-// from the kinematic chain. The gripper reaches its target at once; grasp() closes on `object_width`.
+// from the kinematic chain (a dry run keeps the joints where they are). The clock advances one period per
+// command. The gripper reaches its target at once; grasp() closes on `object_width`.
 #include "controller/kinematics/kinematic_chain.h"
 #include "controller/robot/gripper.h"
 #include "controller/robot/robot_hardware.h"

@@ -36,13 +36,20 @@ class RobotHardware {
   const JointLimits& limits() const { return limits_; }
   // Why the last call returned kError.
   const std::string& lastError() const { return last_error_; }
+  // Dry run: commands are validated and become the commanded state as usual, but the backend moves
+  // nothing (the measured state stays where the robot is).
+  void setDryRun(bool dry_run) { dry_run_ = dry_run; }
+  bool dryRun() const { return dry_run_; }
 
  protected:
   // Measured part of the state: q, dq, tau_J, O_T_EE, wrenches, time.
   virtual void measure(RobotState& state) = 0;
-  // Drive the joints toward this setpoint from now on (called only with validated setpoints).
+  // Drive the joints toward this setpoint from now on (called only with validated setpoints; in a dry
+  // run too, where the backend must not move).
   virtual void applySetpoint(const Vec7& q_d, const Vec7& dq_d) = 0;
   virtual ReturnType onConfigure() { return ReturnType::kOk; }
+  // For a backend's own failures (a driver's exception): kError with the reason as lastError().
+  ReturnType backendError(const std::string& reason) { return fail(reason); }
 
  private:
   ReturnType fail(const std::string& reason);
@@ -53,6 +60,7 @@ class RobotHardware {
   CommandValidator validator_;
   Lifecycle lifecycle_ = Lifecycle::kUnconfigured;
   bool rejected_ = false;
+  bool dry_run_ = false;
   std::string last_error_;
 };
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "perception/frame_source.h"
+#include "perception/rgbd_frame.h"
 #include "sim/mujoco/osmesa_context.h"
 #include "sim/mujoco/world.h"
 
@@ -15,15 +15,15 @@ struct RenderOptions {
   bool shadows = false;      // several times slower on llvmpipe
 };
 
-class RgbdCamera final : public FrameSource {
+class RgbdCamera final {
  public:
   // `world` must outlive the camera; the image must fit the model's <visual><global offwidth offheight>.
   RgbdCamera(World& world, const std::string& camera_name, int width, int height, RenderOptions options = {});
-  ~RgbdCamera() override;
+  ~RgbdCamera();
   RgbdCamera(const RgbdCamera&) = delete;
   RgbdCamera& operator=(const RgbdCamera&) = delete;
 
-  bool capture(RgbdFrame& frame) override;
+  bool capture(RgbdFrame& frame);
   // Renders only the pixels of `region` (the same pixels as the full image's, by an off-axis frustum
   // over that part of the image); the rest of the frame is left without returns. The renderer's cost
   // follows the pixels drawn: a vision stack that reads only a region of interest need not pay for all.
