@@ -72,7 +72,8 @@ Command addRobot(CLI::App& app) {
   auto o = std::make_shared<RobotOptions>();
   CLI::App* c = app.add_subcommand(
       "robot", "The real-robot program: camera frames -> the vision stack -> the handover pipeline -> the robot "
-               "(mock or libfranka); writes OUT/episode.json and OUT/robot.log. Exit 1 if no handover was done.");
+               "(mock or libfranka); writes OUT/episode.json and OUT/robot.log. Exit 1 if no handover was done in the "
+               "time limit, 3 if the watchdog or a refusal stopped the robot or it failed.");
   c->add_option("--backend", o->backend, "mock (the joints follow every command at once) or libfranka (a Panda)")
       ->capture_default_str()->check(CLI::IsMember({"mock", "libfranka"}));
   c->add_option("--robot-ip", o->robot_ip, "the Panda's address (libfranka)");
@@ -115,9 +116,12 @@ Command addRobot(CLI::App& app) {
     if (o->dry_run) dry_gripper = std::make_unique<DryRunGripper>(*backend.gripper);
     Gripper& gripper = dry_gripper ? *dry_gripper : *backend.gripper;
     if (robot.configure() != ReturnType::kOk || robot.activate() != ReturnType::kOk)
-      throw UsageError("the robot could not be started: " + robot.lastError());
+      throw std::runtime_error("the robot could not be started: " + robot.lastError());  // exit 3
 
-    const bool wall_clock = o->realtime || o->backend == "libfranka";
+    const bool real = o->backend == "libfranka";
+    const bool wall_clock = o->realtime || real;
+    // A real robot's velocity must stay continuous: a refusal repeats the last command and the session brakes.
+    if (real) robot.setOnRefusal(RobotHardware::OnRefusal::kKeepLastCommand);
     PipelineScene scene;
     scene.table = recording.scene().table;
     scene.camera = recording.scene().camera;
@@ -129,12 +133,12 @@ Command addRobot(CLI::App& app) {
     options.wall_clock = wall_clock;
     options.time_limit_s = config.time_limit_s;
     options.full_speed_dq_max = full.limits().dq_max;
+    options.stop_on_refusal = real;
     pipeline.reserveComputeTimes(static_cast<size_t>(options.time_limit_s / robot.period()) + 100);
     RobotSession session(config, pipeline, robot, gripper, frames, hands, vision, options);
     backend.loop->run([&session] { return session.step(); });
+    session.finish();
     if (session.result().outcome == "running") session.fail("the control loop ended: " + robot.lastError());
-    // A frame that turned out unusable is bad input (exit 2, nothing written), now that the robot is at rest.
-    if (session.perception().failed()) std::rethrow_exception(session.perception().error());
 
     RobotRunInfo info;
     info.backend = o->backend;
@@ -148,13 +152,23 @@ Command addRobot(CLI::App& app) {
     info.lockstep = options.lockstep;
     info.seed = static_cast<uint64_t>(o->seed);
     const std::filesystem::path out(o->out);
+    std::string perception_error;
+    if (session.perception().failed()) {
+      try {
+        std::rethrow_exception(session.perception().error());
+      } catch (const std::exception& e) {
+        perception_error = std::string("perception: ") + e.what() + "\n";
+      }
+    }
     writeWholeSet({{out / "episode.json", robotEpisodeJson(info, session, pipeline).dump(2) + "\n"},
-                   {out / "robot.log", "recording: " + recording.source() + "\n" + session.log()}});
+                   {out / "robot.log", "recording: " + recording.source() + "\n" + session.log() + perception_error}});
+    if (!perception_error.empty()) std::cerr << "handover robot: " << perception_error;
     const RobotSessionResult& r = session.result();
     std::cout << "robot " << o->backend << " " << method.name << ": " << r.outcome << (r.reason.empty() ? "" : " (" + r.reason + ")")
               << " after " << r.duration_s << " s, " << pipeline.task().graspAttempts() << " grasp attempts, "
               << r.rejected_commands << " refused commands, " << r.late_plan_steps << " late plans\n";
-    return r.outcome == "done" ? 0 : 1;
+    if (r.outcome == "done") return 0;
+    return r.outcome == "time_limit" ? 1 : 3;  // stopped by the watchdog or a refusal, or an error
   };
 }
 

@@ -3,7 +3,10 @@
 // the loop misses periods, and a stop that ends at rest with motion_finished.
 #include <gtest/gtest.h>
 
-#include <cstdio>
+#include <atomic>
+#include <cstdlib>
+#include <memory>
+#include <new>
 #include <thread>
 
 #include "controller/robot/control_loop.h"
@@ -11,8 +14,22 @@
 #include "controller/collision/collision_model.h"
 #include "controller/common/scenes_dir.h"
 #include "controller/mpc/mpc_controller.h"
+#include "controller/pipeline/speed_scale.h"
 #include "controller/robot/mock_robot.h"
 #include "controller/robot/panda_constants.h"
+
+// Allocations made by the thread that set `counting` (the loop's), for the no-allocation test.
+namespace {
+thread_local bool counting = false;
+std::atomic<long> allocations{0};
+}  // namespace
+void* operator new(std::size_t n) {
+  if (counting) allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace handover {
 namespace {
@@ -77,23 +94,26 @@ TEST_F(RobotSessionTest, WatchdogStopsTheRobotWhenTheMpcMissesTwoSteps) {
   EXPECT_EQ(end.dq_d.cwiseAbs().maxCoeff(), 0.0);
 }
 
-// A loop that stalls for 10 ms (ten periods): the watchdog stops the robot with the limits respected.
+// A loop that stalls for 100 ms at its 300th period: the watchdog (here allowing 20 missed periods, so
+// that the machine's own hiccups do not trip it first) stops the robot then, with the limits respected.
 TEST_F(RobotSessionTest, WatchdogStopsTheRobotWhenTheLoopMissesPeriods) {
   struct StallingLoop final : ControlLoop {
     void run(const std::function<bool()>& step) override {
       for (int k = 0; step(); ++k) {
-        std::this_thread::sleep_for(std::chrono::microseconds(k == 300 ? 10000 : 100));
+        std::this_thread::sleep_for(std::chrono::microseconds(k == 300 ? 100000 : 100));
       }
     }
   } loop;
   RobotSessionOptions options;
   options.lockstep = false;
   options.wall_clock = true;
+  options.watchdog_missed_periods = 20;
   RobotSessionResult r;
   const RobotState end = runSession(EpisodeConfig{}, "attractor", PlannerThreading::kThreaded, options, loop, r);
   EXPECT_EQ(r.outcome, "stopped");
   EXPECT_NE(r.reason.find("watchdog: the loop missed"), std::string::npos) << r.reason;
-  EXPECT_GE(r.max_loop_gap_ms, 3.0);
+  EXPECT_GE(r.max_loop_gap_ms, 100.0);
+  EXPECT_GE(r.duration_s, 0.3);
   EXPECT_EQ(r.rejected_commands, 0);
   EXPECT_EQ(end.dq_d.cwiseAbs().maxCoeff(), 0.0);
 }
@@ -109,6 +129,72 @@ TEST_F(RobotSessionTest, TimeLimitEndsAtRest) {
   EXPECT_EQ(r.late_plan_steps, 0);
   EXPECT_GE(r.duration_s, 0.3);
   EXPECT_EQ(end.dq_d.cwiseAbs().maxCoeff(), 0.0);
+}
+
+__attribute__((noinline)) void allocateOnce() {
+  std::vector<char> v(64);
+  asm volatile("" : : "r"(v.data()) : "memory");  // kept: an unused allocation may be elided
+}
+
+// At a tenth of the speed (jerk limits a thousandth) the controlled stop still ends at rest without a
+// refusal: its last step to zero stays inside the scaled limits.
+TEST_F(RobotSessionTest, TheStopEndsAtRestAtATenthOfTheSpeed) {
+  const KinematicChain slow = chain.withLimits(speedScaledLimits(chain.limits(), 0.1));
+  const CollisionModel slow_collision = CollisionModel::fromYamlFile(collisionSpheresPath(kScenes), slow);
+  EpisodeConfig config;
+  config.pipeline = speedScaledPipeline(config.pipeline, 0.1);
+  Vec7 away = pandaHome();
+  away[0] += 0.3;  // waiting, the MPC takes the arm home: it is moving when the time limit comes
+  MockRobot robot(slow, away);
+  robot.configure();
+  robot.activate();
+  const auto names = slow.jointNames();
+  VisionStack vision(config.vision, urdf, std::vector<std::string>(names.begin(), names.end()));
+  HandoverPipeline pipeline(config.pipeline, methodByName("mpc"), slow, slow_collision, robot, robot, PipelineScene{}, 3,
+                            PlannerThreading::kThreadedLockstep);
+  RobotSessionOptions options;
+  options.time_limit_s = 0.5;
+  RobotSession session(config, pipeline, robot, robot, frames, hands, vision, options);
+  double fastest = 0;
+  MockControlLoop(0.001, false).run([&] {
+    const bool go_on = session.step();
+    fastest = std::max(fastest, session.lastState().dq.cwiseAbs().maxCoeff());
+    return go_on;
+  });
+  EXPECT_EQ(session.result().outcome, "time_limit") << session.result().reason;
+  EXPECT_GT(fastest, 0.005);  // it was moving
+  EXPECT_GT(session.result().duration_s, 0.6);  // and braked for a while
+  EXPECT_EQ(session.result().rejected_commands, 0);
+  RobotState end;
+  robot.read(end);
+  EXPECT_EQ(end.dq_d.cwiseAbs().maxCoeff(), 0.0);
+}
+
+// The 1 kHz step allocates nothing while no perception result or task event arrives: the MPC's plan
+// comes from its thread through the slots, commands through the validator (here: the robot waiting for a
+// hand, the MPC holding it at home).
+TEST_F(RobotSessionTest, TheLoopStepAllocatesNothingBetweenEvents) {
+  EpisodeConfig config;
+  MockRobot robot(chain, pandaHome());
+  robot.configure();
+  robot.activate();
+  const auto names = chain.jointNames();
+  VisionStack vision(config.vision, urdf, std::vector<std::string>(names.begin(), names.end()));
+  HandoverPipeline pipeline(config.pipeline, methodByName("mpc"), chain, collision, robot, robot, PipelineScene{}, 3,
+                            PlannerThreading::kThreadedLockstep);
+  pipeline.reserveComputeTimes(5000);
+  RobotSession session(config, pipeline, robot, robot, frames, hands, vision, RobotSessionOptions{});
+  for (int k = 0; k < 200; ++k) ASSERT_TRUE(session.step());  // warm-up: first plans, first segmentation requests
+  counting = true;
+  allocateOnce();  // the counter counts
+  counting = false;
+  ASSERT_EQ(allocations.exchange(0), 1);
+  counting = true;
+  for (int k = 0; k < 2000; ++k) session.step();
+  counting = false;
+  EXPECT_EQ(allocations.load(), 0);
+  EXPECT_EQ(session.result().outcome, "running");
+  EXPECT_EQ(pipeline.task().state(), TaskState::kWait);
 }
 
 // Threaded in lockstep, the MPC drives the arm to a joint goal as inline planning does (a step later),

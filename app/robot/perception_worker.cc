@@ -14,10 +14,12 @@ PerceptionWorker::PerceptionWorker(FrameSource& source, VisionStack& stack, bool
   thread_ = std::thread([this] { run(); });
 }
 
-PerceptionWorker::~PerceptionWorker() {
+PerceptionWorker::~PerceptionWorker() { stop(); }
+
+void PerceptionWorker::stop() {
   stop_.store(true);
   wake_.notify_one();
-  thread_.join();
+  if (thread_.joinable()) thread_.join();
 }
 
 bool PerceptionWorker::requestSegmentation(double t, long take_tick, const HandObservation& hand, const FrameJoints& joints) {

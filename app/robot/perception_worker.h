@@ -38,7 +38,9 @@ class PerceptionWorker {
   // The grasps once they may be taken at tick k (valid until the next request).
   const std::vector<GraspCandidate>* takeGrasps(long k);
 
-  // Wall-clock ms per call, by module; read after the worker stopped or between requests.
+  // Ends the worker thread (after its current request); the loop must not request any more.
+  void stop();
+  // Wall-clock ms per call, by module; read after stop().
   const std::vector<double>& segmentationMs() const { return ms_segmentation_; }
   const std::vector<double>& graspMs() const { return ms_grasps_; }
   int framesSegmented() const { return frames_segmented_; }

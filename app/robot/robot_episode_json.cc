@@ -17,6 +17,7 @@ nlohmann::json robotEpisodeJson(const RobotRunInfo& info, const RobotSession& se
   for (const auto& [module, samples] : pipeline.computeTimes()) compute[module] = statsJson(samples);
   compute["segmentation"] = statsJson(session.perception().segmentationMs());
   compute["grasp_generation"] = statsJson(session.perception().graspMs());
+  compute["loop_step"] = statsJson(session.stepMs());
   return {{"program", "handover robot"},
           {"backend", info.backend},
           {"method", info.method},

@@ -1,5 +1,6 @@
 #include "app/robot/robot_session.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -7,8 +8,15 @@ namespace handover {
 namespace {
 
 long ticksOf(double seconds, double period) { return std::lround(seconds / period); }
-constexpr double kBrakeTau = 0.1;       // s: the controlled stop's velocity decays with this time constant
-constexpr double kRestVelocity = 1e-4;  // rad/s: below this the stop sends zero and finishes
+constexpr double kBrakeTau = 0.1;  // s: the controlled stop's velocity decays with this time constant
+
+// rad/s below which the controlled stop may send zero at once: that last step's acceleration and jerk
+// stay inside every joint's (possibly speed-scaled) limits, with half of each to spare.
+double restVelocity(const JointLimits& l, double dt) {
+  double v = 1e9;
+  for (int j = 0; j < kDof; ++j) v = std::min({v, 0.5 * l.ddq_max[j] * dt, 0.5 * l.dddq_max[j] * dt * dt});
+  return v;
+}
 constexpr int kLoggedRefusals = 20;
 
 std::string at(double t) {
@@ -27,7 +35,9 @@ RobotSession::RobotSession(const EpisodeConfig& config, HandoverPipeline& pipeli
       every_generation_(std::max(1L, ticksOf(1 / config.grasp_generation.rate_hz, robot.period()))),
       latency_segmentation_(ticksOf(config.segmentation.latency_s, robot.period())),
       latency_generation_(ticksOf(config.grasp_generation.latency_s, robot.period())),
-      brake_(robot.limits(), robot.period()) {
+      brake_(robot.limits(), robot.period()),
+      rest_velocity_(restVelocity(robot.limits(), robot.period())) {
+  step_ms_.reserve(static_cast<size_t>(options.time_limit_s / robot.period()) + 5000);  // the stop's periods too
   note("session: " + std::string(options.lockstep ? "lockstep" : "free-running") + " perception and planning, " +
        (options.wall_clock ? "wall clock" : "robot clock") + ", watchdog after " +
        std::to_string(options.watchdog_missed_periods) + " missed periods" + (robot.dryRun() ? ", dry run" : ""));
@@ -44,6 +54,8 @@ void RobotSession::stop(const std::string& outcome, const std::string& reason) {
   brake_started_ = false;
 }
 
+void RobotSession::finish() { worker_->stop(); }
+
 void RobotSession::fail(const std::string& reason) {
   result_.outcome = "error";
   result_.reason = reason;
@@ -55,7 +67,7 @@ void RobotSession::fail(const std::string& reason) {
 // The controlled stop, one period; true once at rest and finished.
 bool RobotSession::brake() {
   JointVelocities cmd;
-  if (brake_.dq().cwiseAbs().maxCoeff() < kRestVelocity) {
+  if (brake_.dq().cwiseAbs().maxCoeff() < rest_velocity_) {
     cmd.motion_finished = true;  // zero velocity
   } else {
     cmd.dq = brake_.step(-brake_.dq() / kBrakeTau);
@@ -80,6 +92,14 @@ void RobotSession::measure(long k) {
 
 bool RobotSession::step() {
   if (ended_) return false;
+  const auto start = std::chrono::steady_clock::now();
+  const bool go_on = stepOnce();
+  if (step_ms_.size() < step_ms_.capacity())
+    step_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  return go_on;
+}
+
+bool RobotSession::stepOnce() {
   if (robot_.read(state_) != ReturnType::kOk) {
     fail("read: " + robot_.lastError());
     return false;
@@ -140,8 +160,10 @@ bool RobotSession::step() {
   if (pipeline_.update(state_) != ReturnType::kOk) {
     if (result_.rejected_commands < kLoggedRefusals) note("refused: " + robot_.lastError());
     ++result_.rejected_commands;
+    if (options_.stop_on_refusal) stop("stopped", "a command was refused: " + robot_.lastError());
   }
   result_.late_plan_steps = pipeline_.lateSteps();
+  if (stopping_) return true;
   if (pipeline_.lateStepsInARow() >= options_.watchdog_missed_periods)
     stop("stopped", "watchdog: the MPC's plan was late for " + std::to_string(pipeline_.lateStepsInARow()) +
                         " control steps in a row");

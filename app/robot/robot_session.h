@@ -24,6 +24,7 @@ struct RobotSessionOptions {
   bool lockstep = true;   // results taken at their configured latencies (a mock robot on a recording)
   bool wall_clock = false;  // the loop runs in real time: the watchdog watches its periods too
   int watchdog_missed_periods = 2;
+  bool stop_on_refusal = false;  // a real robot: a refused command starts the controlled stop
   double time_limit_s = 25;
   Vec7 full_speed_dq_max = Vec7::Zero();  // the robot's own velocity limits (before any speed scale)
 };
@@ -50,14 +51,19 @@ class RobotSession {
   bool step();
   // The loop's driver reports an exception it caught (libfranka's): the session ends with an error.
   void fail(const std::string& reason);
+  // After the loop: stops the perception thread, so that its timings and errors may be read.
+  void finish();
 
   const RobotSessionResult& result() const { return result_; }
   const RobotState& lastState() const { return state_; }
   // The session's own log: start, refusals, the watchdog, the end, with robot times.
   const std::string& log() const { return log_; }
-  const PerceptionWorker& perception() const { return *worker_; }
+  const PerceptionWorker& perception() const { return *worker_; }  // after finish()
+  // Wall-clock ms of every step (the 1 kHz part: perception results, task, motion, the command).
+  const std::vector<double>& stepMs() const { return step_ms_; }
 
  private:
+  bool stepOnce();
   void note(const std::string& line);
   void measure(long k);
   void stop(const std::string& outcome, const std::string& reason);
@@ -79,8 +85,10 @@ class RobotSession {
   bool stopping_ = false, ended_ = false, brake_started_ = false;
   std::string stop_outcome_, stop_reason_;
   AccelerationIntegrator brake_;
+  double rest_velocity_;
   std::chrono::steady_clock::time_point last_wall_;
   RobotSessionResult result_;
+  std::vector<double> step_ms_;  // reserved for the time limit: no reallocation in the loop
   std::string log_;
 };
 

@@ -29,6 +29,7 @@ void MpcController::reset(const RobotState& s) {
   planner_->reset();
   period_in_step_ = 0;
   late_in_a_row_ = 0;
+  steps_since_reset_ = 0;
 }
 
 void MpcController::startStep(const MpcGoals& goals) {
@@ -42,9 +43,14 @@ void MpcController::startStep(const MpcGoals& goals) {
     target_ = -integrator_.dq() / stepSeconds();
     ++late_in_a_row_;
     ++late_total_;
+  } else if (steps_since_reset_ == 0) {
+    target_ = integrator_.ddq();  // the first step after reset has no plan yet: carry on as the commands were
   } else {
-    target_ = integrator_.ddq();  // no plan asked for yet (just reset): carry on as the commands were
+    target_ = -integrator_.dq() / stepSeconds();  // none since (the request before reset was dropped): brake
+    ++late_in_a_row_;
+    ++late_total_;
   }
+  ++steps_since_reset_;
   if (!planner_->pipelined()) return;
   AccelerationIntegrator ahead = integrator_;  // where this step's commands will have taken the arm
   for (int i = 0; i < periods_per_step_; ++i) ahead.step(target_);

@@ -47,6 +47,7 @@ class MpcController {
   int periods_per_step_;
   int period_in_step_ = 0;
   int late_in_a_row_ = 0, late_total_ = 0;
+  int steps_since_reset_ = 0;
   Vec7 target_ = Vec7::Zero();
   Proposer proposer_;
   std::unique_ptr<StepPlanner> planner_;

@@ -30,8 +30,14 @@ void ThreadedStepPlanner::run() {
     }
     lock.unlock();
     const auto start = std::chrono::steady_clock::now();
-    if (request_.reset) mppi_.reset();
-    result_ = optimiseStep(mppi_, proposer_, request_.q, request_.dq, request_.goals);
+    try {
+      if (request_.reset) mppi_.reset();
+      result_ = optimiseStep(mppi_, proposer_, request_.q, request_.dq, request_.goals);
+    } catch (const std::exception& e) {
+      error_ = e.what();
+      failed_.store(true, std::memory_order_release);
+      return;  // every plan from now on is late: the watchdog stops the robot
+    }
     iterations_.fetch_add(mppi_.config().iterations_per_step, std::memory_order_relaxed);
     last_ms_.store(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(),
                    std::memory_order_relaxed);
@@ -43,7 +49,7 @@ void ThreadedStepPlanner::run() {
 
 void ThreadedStepPlanner::waitDone() {
   std::unique_lock<std::mutex> lock(mutex_);
-  while (state_.load(std::memory_order_acquire) == kRequested) done_.wait_for(lock, kPoll);
+  while (state_.load(std::memory_order_acquire) == kRequested && !failed()) done_.wait_for(lock, kPoll);
 }
 
 void ThreadedStepPlanner::reset() {
@@ -52,13 +58,16 @@ void ThreadedStepPlanner::reset() {
 }
 
 PlanStatus ThreadedStepPlanner::plan(const Vec7&, const Vec7&, const MpcGoals&, Vec7& target) {
+  if (failed()) return PlanStatus::kLate;
   int s = state_.load(std::memory_order_acquire);
   if (s == kRequested && lockstep_) {
     waitDone();
+    if (failed()) return PlanStatus::kLate;
     s = kDone;
   }
   if (s == kIdle) return PlanStatus::kNone;
-  if (s == kRequested) return discard_result_ ? PlanStatus::kNone : PlanStatus::kLate;
+  // Still on a request: late, also when that request belonged to the motion before reset().
+  if (s == kRequested) return PlanStatus::kLate;
   const bool stale = discard_result_;
   discard_result_ = false;
   if (!stale) target = result_;

@@ -4,12 +4,15 @@
 // the state its commands will have reached by then; the optimisation runs meanwhile.
 //
 // The handover is one request slot and one result slot, owned in turn as an atomic state says: the loop
-// thread takes no lock and allocates nothing (the goal set is copied into reserved room). With `lockstep`,
-// plan() waits for the plan instead of reporting it late: a mock robot's episode then does not depend on
-// how fast the machine is.
+// thread takes no lock and allocates nothing (the goal set is copied into reserved room). A step whose plan
+// is not finished brakes and counts as late (the watchdog's count); the plan finished a step late is used
+// at the next step (planned from the state predicted a step earlier). With `lockstep`, plan() waits for
+// the plan instead of reporting it late: a mock robot's episode then does not depend on how fast the
+// machine is.
 #include <atomic>
 #include <condition_variable>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include "controller/mpc/step_planner.h"
@@ -28,6 +31,9 @@ class ThreadedStepPlanner final : public StepPlanner {
   void prepare(const Vec7& q, const Vec7& dq, const MpcGoals& goals) override;
   bool pipelined() const override { return true; }
   int iterations() const override { return iterations_.load(std::memory_order_relaxed); }
+  // The optimisation threw (its message in error()): every plan is late from then on.
+  bool failed() const { return failed_.load(std::memory_order_acquire); }
+  const std::string& error() const { return error_; }  // once failed()
   // Wall-clock ms of the last optimisation (written by the planner thread).
   double lastPlanMs() const { return last_ms_.load(std::memory_order_relaxed); }
 
@@ -50,6 +56,8 @@ class ThreadedStepPlanner final : public StepPlanner {
   std::atomic<bool> stop_{false};
   std::atomic<int> iterations_{0};
   std::atomic<double> last_ms_{0};
+  std::atomic<bool> failed_{false};
+  std::string error_;
   bool reset_pending_ = false;   // loop thread: the next request starts a fresh plan
   bool discard_result_ = false;  // loop thread: the request in flight belongs to the motion before reset()
   std::mutex mutex_;             // only for the threads' sleeps, never taken by the loop in real time

@@ -52,17 +52,17 @@ void RobotHardware::hold() {
   applySetpoint(validator_.q_d(), Vec7::Zero());
 }
 
+ReturnType RobotHardware::refuse(const std::string& reason) {
+  if (on_refusal_ == OnRefusal::kHold) hold();
+  else applySetpoint(validator_.q_d(), validator_.dq_d());
+  rejected_ = true;
+  return fail(reason);
+}
+
 ReturnType RobotHardware::finishWrite(bool accepted, bool motion_finished, const std::string& reason) {
-  if (accepted && motion_finished && validator_.dq_d().cwiseAbs().maxCoeff() > kRestVelocity) {
-    hold();
-    rejected_ = true;
-    return fail("motion_finished set while the command is not at rest");
-  }
-  if (!accepted) {
-    hold();
-    rejected_ = true;
-    return fail(reason);
-  }
+  if (accepted && motion_finished && validator_.dq_d().cwiseAbs().maxCoeff() > kRestVelocity)
+    return refuse("motion_finished set while the command is not at rest");
+  if (!accepted) return refuse(reason);
   rejected_ = false;
   applySetpoint(validator_.q_d(), validator_.dq_d());
   return ReturnType::kOk;

@@ -4,7 +4,8 @@
 //
 // Safety lives here, not in the backends: every command is checked by CommandValidator. A non-finite
 // command, or one that would exceed a position, velocity, acceleration or jerk limit, is refused with
-// kError and the robot holds still at its last accepted setpoint. A controller may resume from rest.
+// kError and the robot holds still at its last accepted setpoint (or, on a real robot, repeats the last
+// accepted command while its controlled stop takes over: setOnRefusal). A controller may resume from rest.
 #include <string>
 
 #include "controller/kinematics/joint_limits.h"
@@ -40,6 +41,11 @@ class RobotHardware {
   // nothing (the measured state stays where the robot is).
   void setDryRun(bool dry_run) { dry_run_ = dry_run; }
   bool dryRun() const { return dry_run_; }
+  // What a refusal does: kHold stops at the last accepted setpoint at once (the simulator's and mock's
+  // servo absorb the step); kKeepLastCommand repeats the last accepted command for the period, so that
+  // the caller's controlled stop can brake from it (a real robot, whose velocity must stay continuous).
+  enum class OnRefusal { kHold, kKeepLastCommand };
+  void setOnRefusal(OnRefusal r) { on_refusal_ = r; }
 
  protected:
   // Measured part of the state: q, dq, tau_J, O_T_EE, wrenches, time.
@@ -53,6 +59,7 @@ class RobotHardware {
 
  private:
   ReturnType fail(const std::string& reason);
+  ReturnType refuse(const std::string& reason);
   ReturnType finishWrite(bool accepted, bool motion_finished, const std::string& reason);
   void hold();
 
@@ -61,6 +68,7 @@ class RobotHardware {
   Lifecycle lifecycle_ = Lifecycle::kUnconfigured;
   bool rejected_ = false;
   bool dry_run_ = false;
+  OnRefusal on_refusal_ = OnRefusal::kHold;
   std::string last_error_;
 };
 

@@ -155,7 +155,8 @@ FrameRecording FrameRecording::load(const std::filesystem::path& dir) {
   const std::filesystem::path path = dir / "index.json";
   const Reader in(path.string());
   std::ifstream file(path);
-  if (!file) in.fail("", std::filesystem::exists(dir) ? "missing or unreadable: not a finished frame recording" : "the folder does not exist");
+  std::error_code ec;
+  if (!file) in.fail("", std::filesystem::exists(dir, ec) ? "missing or unreadable: not a finished frame recording" : "the folder does not exist");
   json index;
   try {
     index = json::parse(file);
@@ -205,8 +206,10 @@ FrameRecording FrameRecording::load(const std::filesystem::path& dir) {
     e.intrinsics.cy = in.number(in.at(K, "cy", kk + "cy"), kk + "cy");
     if (e.intrinsics.fx <= 0 || e.intrinsics.fy <= 0) in.fail(kk + "fx", "focal lengths must be positive");
     e.T_base_camera = in.pose(in.at(f, "T_base_camera", key + ".T_base_camera"), key + ".T_base_camera");
-    const Eigen::Vector4d v = in.vector<4>(in.at(f, "valid", key + ".valid"), key + ".valid");
-    e.valid = {static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]), static_cast<int>(v[3])};
+    const json& v = in.at(f, "valid", key + ".valid");
+    if (!v.is_array() || v.size() != 4) in.fail(key + ".valid", "must be [u0, v0, u1, v1]");
+    const std::string vk = key + ".valid";
+    e.valid = {in.integer(v[0], vk, 0, 8192), in.integer(v[1], vk, 0, 8192), in.integer(v[2], vk, 0, 8192), in.integer(v[3], vk, 0, 8192)};
     if (e.valid.u0 < 0 || e.valid.v0 < 0 || e.valid.u1 > e.intrinsics.width || e.valid.v1 > e.intrinsics.height || e.valid.empty())
       in.fail(key + ".valid", "must be a non-empty rectangle inside the image");
     e.joints.q = in.vector<7>(in.at(f, "q", key + ".q"), key + ".q");
@@ -272,8 +275,8 @@ void FrameRecording::readFrame(int i, CapturedFrame& out) const {
     std::memcpy(&f.rgb[3 * static_cast<size_t>(f.index(e.valid.u0, v))], rgb + 3 * w * row, 3 * w);
     std::memcpy(&f.depth[f.index(e.valid.u0, v)], depth + sizeof(float) * w * row, sizeof(float) * w);
   }
-  for (float d : f.depth)
-    if (!std::isfinite(d) || d < 0) in.fail("depth", "a depth is negative or not finite");
+  for (float& d : f.depth)
+    if (!std::isfinite(d) || d < 0) d = 0;  // as a camera driver reports a pixel it could not measure: no return
   out.joints = e.joints;
 }
 

@@ -9,7 +9,8 @@
 //   DIR/frames/NNNNNN.rgbd  the valid pixels only: "RGBD" u32 version u32 width u32 height, then the rows
 //                           of RGB (3 bytes each), then of depth (float32 metres, 0 = no return),
 //                           little-endian; exact, unlike 16-bit PNG millimetres, so a replay sees the
-//                           very depths the simulated episode's vision stack saw
+//                           very depths the simulated episode's vision stack saw (a negative or
+//                           non-finite depth reads as no return)
 //
 // The index is written last (writeWhole): a folder without one is an unfinished recording.
 #include <filesystem>

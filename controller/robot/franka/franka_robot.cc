@@ -66,10 +66,16 @@ void FrankaRobot::applySetpoint(const Vec7&, const Vec7& dq_d) {
 }
 
 ReturnType FrankaRobot::run(const std::function<bool()>& step) {
+  bool first = true;
+  auto take = [&](const franka::RobotState& s) {
+    state_ = s;
+    if (first) t0_ = s.time.toSec();  // the program's clock starts with its first period
+    first = false;
+  };
   try {
     if (dryRun()) {
       robot_->read([&](const franka::RobotState& s) {
-        state_ = s;
+        take(s);
         return step();
       });
       return ReturnType::kOk;
@@ -77,7 +83,7 @@ ReturnType FrankaRobot::run(const std::function<bool()>& step) {
     dq_command_.fill(0.0);
     robot_->control(
         [&](const franka::RobotState& s, franka::Duration) -> franka::JointVelocities {
-          state_ = s;
+          take(s);
           const bool go_on = step();
           const franka::JointVelocities command(dq_command_);
           return go_on ? command : franka::MotionFinished(command);
@@ -113,31 +119,34 @@ FrankaGripper::~FrankaGripper() {
   thread_.join();
 }
 
-bool FrankaGripper::start(Action action, double width, double speed, double force, double eps_inner, double eps_outer) {
-  int idle = kNone;
-  if (!action_.compare_exchange_strong(idle, kClaimed)) return false;  // one action at a time
-  width_ = width, speed_ = speed, force_ = force, eps_inner_ = eps_inner, eps_outer_ = eps_outer;
-  state_busy_ = true;
-  action_.store(action, std::memory_order_release);
-  return true;
+void FrankaGripper::submit(const Command& command) {
+  {
+    std::lock_guard<std::mutex> lock(pending_mutex_);
+    pending_ = command;
+  }
+  has_pending_.store(true, std::memory_order_release);
 }
 
 bool FrankaGripper::move(double width, double speed) {
-  return validMove(limits_, width, speed) && start(kMove, width, speed, 0, 0, 0);
+  if (!validMove(limits_, width, speed)) return false;
+  submit({kMove, width, speed, 0, 0, 0});
+  return true;
 }
 
 bool FrankaGripper::grasp(double width, double speed, double force, double eps_inner, double eps_outer) {
-  return validGrasp(limits_, width, speed, force, eps_inner, eps_outer) && start(kGrasp, width, speed, force, eps_inner, eps_outer);
+  if (!validGrasp(limits_, width, speed, force, eps_inner, eps_outer)) return false;
+  submit({kGrasp, width, speed, force, eps_inner, eps_outer});
+  return true;
 }
 
-void FrankaGripper::stop() { start(kStop, 0, 0, 0, 0, 0); }
+void FrankaGripper::stop() { submit({kStop}); }
 
 GripperState FrankaGripper::readOnce() const {
   GripperState s;
   s.width = state_width_;
   s.max_width = state_max_width_;
   s.is_grasped = state_grasped_;
-  s.busy = state_busy_;
+  s.busy = running_.load() || has_pending_.load();
   s.last_action_succeeded = state_succeeded_;
   s.time = state_time_;
   return s;
@@ -146,22 +155,25 @@ GripperState FrankaGripper::readOnce() const {
 void FrankaGripper::run() {
   const double t0 = now();
   while (!stop_) {
-    const int action = action_.load(std::memory_order_acquire);
+    Command c;
+    if (has_pending_.load(std::memory_order_acquire)) {
+      running_ = true;  // before the slot empties: busy never reads false in between
+      std::lock_guard<std::mutex> lock(pending_mutex_);
+      c = pending_;
+      has_pending_.store(false, std::memory_order_release);
+    }
     try {
-      if (action == kMove) state_succeeded_ = gripper_->move(width_, speed_);
-      else if (action == kGrasp) state_succeeded_ = gripper_->grasp(width_, speed_, force_, eps_inner_, eps_outer_);
-      else if (action == kStop) gripper_->stop();
+      if (c.action == kMove) state_succeeded_ = gripper_->move(c.width, c.speed);
+      else if (c.action == kGrasp) state_succeeded_ = gripper_->grasp(c.width, c.speed, c.force, c.eps_inner, c.eps_outer);
+      else if (c.action == kStop) gripper_->stop();
       const franka::GripperState s = gripper_->readOnce();  // blocks until the gripper's next state
       state_width_ = s.width;
       state_grasped_ = s.is_grasped;
       state_time_ = now() - t0;
     } catch (const franka::Exception&) {
-      state_succeeded_ = false;
+      if (c.action == kMove || c.action == kGrasp) state_succeeded_ = false;
     }
-    if (action == kMove || action == kGrasp || action == kStop) {
-      state_busy_ = false;
-      action_.store(kNone, std::memory_order_release);
-    }
+    running_ = false;
   }
 }
 

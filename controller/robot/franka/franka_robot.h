@@ -11,6 +11,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -62,8 +63,10 @@ class FrankaControlLoop final : public ControlLoop {
 };
 
 // franka::Gripper's calls block for the whole motion: they run in the gripper's own thread, as the
-// Gripper interface asks (move/grasp return at once, readOnce reports busy and the outcome). stop()
-// takes effect once the running action ends (libfranka's connection is not shared between threads).
+// Gripper interface asks (move/grasp return at once, readOnce reports busy and the outcome). A command
+// given while another runs waits in one pending slot (the latest wins) and starts when it ends; stop()
+// too (libfranka's connection is not shared between threads). The slot's mutex is held only to copy a
+// command's five numbers, never during a libfranka call.
 class FrankaGripper final : public Gripper {
  public:
   explicit FrankaGripper(const std::string& ip);
@@ -74,16 +77,21 @@ class FrankaGripper final : public Gripper {
   GripperState readOnce() const override;
 
  private:
-  enum Action : int { kNone, kClaimed, kMove, kGrasp, kStop };  // kClaimed: its arguments being set
-  bool start(Action action, double width, double speed, double force, double eps_inner, double eps_outer);
+  enum Action : int { kNone, kMove, kGrasp, kStop };
+  struct Command {
+    Action action = kNone;
+    double width = 0, speed = 0, force = 0, eps_inner = 0, eps_outer = 0;
+  };
+  void submit(const Command& command);
   void run();
 
   std::unique_ptr<franka::Gripper> gripper_;
   GripperLimits limits_;
-  std::atomic<int> action_{kNone};
-  double width_ = 0, speed_ = 0, force_ = 0, eps_inner_ = 0, eps_outer_ = 0;  // the action's, set before action_
+  std::mutex pending_mutex_;
+  Command pending_;                    // under pending_mutex_
+  std::atomic<bool> has_pending_{false}, running_{false}, stop_{false};
   std::atomic<double> state_width_{0}, state_max_width_{0.08}, state_time_{0};
-  std::atomic<bool> state_grasped_{false}, state_busy_{false}, state_succeeded_{false}, stop_{false};
+  std::atomic<bool> state_grasped_{false}, state_succeeded_{false};
   std::thread thread_;
 };
 
