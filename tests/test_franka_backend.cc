@@ -174,6 +174,7 @@ TEST(FrankaBackendMockServer, AReflexEndsTheLoopAsAnErrorKeepingTheLastState) {
   EXPECT_TRUE(kept.q.isApprox(pandaHome()));
   server.ignoreUdpBuffer();
 }
+
 #endif
 
 }  // namespace

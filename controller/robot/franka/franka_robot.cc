@@ -155,9 +155,13 @@ GripperState FrankaGripper::readOnce() const {
 void FrankaGripper::run() {
   const double t0 = now();
   while (!stop_) {
+    if (!has_pending_.load(std::memory_order_acquire)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      continue;
+    }
+    running_ = true;  // before the slot empties: busy never reads false in between
     Command c;
-    if (has_pending_.load(std::memory_order_acquire)) {
-      running_ = true;  // before the slot empties: busy never reads false in between
+    {
       std::lock_guard<std::mutex> lock(pending_mutex_);
       c = pending_;
       has_pending_.store(false, std::memory_order_release);
@@ -166,7 +170,9 @@ void FrankaGripper::run() {
       if (c.action == kMove) state_succeeded_ = gripper_->move(c.width, c.speed);
       else if (c.action == kGrasp) state_succeeded_ = gripper_->grasp(c.width, c.speed, c.force, c.eps_inner, c.eps_outer);
       else if (c.action == kStop) gripper_->stop();
-      const franka::GripperState s = gripper_->readOnce();  // blocks until the gripper's next state
+      // The width after the action (readOnce waits for the gripper's next state; not polled while idle,
+      // so that shutting down never waits on a gripper that went quiet).
+      const franka::GripperState s = gripper_->readOnce();
       state_width_ = s.width;
       state_grasped_ = s.is_grasped;
       state_time_ = now() - t0;

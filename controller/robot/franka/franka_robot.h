@@ -66,7 +66,8 @@ class FrankaControlLoop final : public ControlLoop {
 // Gripper interface asks (move/grasp return at once, readOnce reports busy and the outcome). A command
 // given while another runs waits in one pending slot (the latest wins) and starts when it ends; stop()
 // too (libfranka's connection is not shared between threads). The slot's mutex is held only to copy a
-// command's five numbers, never during a libfranka call.
+// command's five numbers, never during a libfranka call. The width and is_grasped are read after each
+// action.
 class FrankaGripper final : public Gripper {
  public:
   explicit FrankaGripper(const std::string& ip);
