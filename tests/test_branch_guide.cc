@@ -4,6 +4,9 @@
 // reach is reported once per check.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "controller/motion/branch_guide.h"
 #include "controller/robot/panda_constants.h"
 
@@ -78,6 +81,30 @@ TEST_F(Guide, FromTheStallItHeadsForAClearConfigurationAtAGoalAndHandsBackOnArri
   // Within arrive_rad of it: the pose goals again.
   const Vec7 near = *detour + Vec7::Constant(0.5 * config.arrive_rad);
   EXPECT_FALSE(guide.update(9.6, near, goals, obstacles_));
+  EXPECT_EQ(guide.detours(), 1);
+}
+
+// In its own thread (the real robot's loop) the guide finds the same detour: update() returns at once
+// with the pose goals, and the detour from the first update after the check finished.
+TEST_F(Guide, InItsOwnThreadItFindsTheSameDetourWithoutBlockingUpdate) {
+  Vec7 stall;
+  stall << 0.197071446, 0.0924254866, -0.198693817, -2.89178089, -0.0390785047, 3.56188132, 0.701615615;
+  const std::vector<Pose> goals{
+      pose({0.00740611858, 0.0170794958, 0.999826705, 0.448827619, -0.0116570224, -0.999784713, 0.0171651267,
+            -0.00112034885, 0.999904627, -0.0117821293, -0.00720542807, 0.165848421})};
+  BranchGuide inline_guide(chain_, collision_, {}, 0.15, 0.05);
+  const std::optional<Vec7> expected = inline_guide.update(9.0, stall, goals, obstacles_);
+  ASSERT_TRUE(expected);
+  BranchGuide guide(chain_, collision_, {}, 0.15, 0.05);
+  guide.setAsync();
+  EXPECT_FALSE(guide.update(9.0, stall, goals, obstacles_));  // the check just started
+  std::optional<Vec7> detour;
+  for (int k = 1; k < 20000 && !detour; ++k) {
+    detour = guide.update(9.0 + 0.001 * k, stall, goals, obstacles_);
+    if (!detour) std::this_thread::sleep_for(std::chrono::microseconds(100));
+  }
+  ASSERT_TRUE(detour);
+  EXPECT_EQ(*detour, *expected);
   EXPECT_EQ(guide.detours(), 1);
 }
 

@@ -1,5 +1,6 @@
 #include "controller/motion/branch_guide.h"
 
+#include <chrono>
 #include <limits>
 
 #include "controller/geometry/primitive_distance.h"
@@ -38,6 +39,10 @@ BranchGuide::BranchGuide(const KinematicChain& chain, const CollisionModel& coll
 void BranchGuide::reset() {
   target_.reset();
   checked_at_ = -1e9;
+  if (async_) {  // a check in flight was for the motion before: wait it out (rare: a reset) and drop it
+    while (async_->state.load(std::memory_order_acquire) == kCheckRequested) std::this_thread::yield();
+    async_->state.store(kCheckIdle, std::memory_order_release);
+  }
   unreachable_ = false;
 }
 
@@ -59,8 +64,43 @@ std::optional<Vec7> BranchGuide::update(double t, const Vec7& q, const std::vect
       return std::nullopt;
     }
   }
+  if (async_) {  // the real robot's loop: the check runs in the guide's thread, its outcome applied when ready
+    if (async_->state.load(std::memory_order_acquire) == kCheckDone) {
+      apply(async_->decision, t, q);
+      async_->state.store(kCheckIdle, std::memory_order_release);
+      return target_;
+    }
+    if (t - checked_at_ < config_.check_period_s || async_->state.load(std::memory_order_acquire) != kCheckIdle) return target_;
+    checked_at_ = t;
+    async_->q = q;
+    async_->goals.assign(goals.begin(), goals.end());  // within the reserved room
+    async_->obstacles = obstacles;
+    async_->from = target_;
+    async_->state.store(kCheckRequested, std::memory_order_release);
+    return target_;
+  }
   if (t - checked_at_ < config_.check_period_s) return target_;
   checked_at_ = t;
+  apply(decide(q, goals, obstacles, target_), t, q);
+  return target_;
+}
+
+void BranchGuide::apply(const Decision& d, double t, const Vec7& q) {
+  if (d.reachable) {
+    if (target_ && d.had_target) target_ = d.q_standoff;  // heading somewhere that still reaches a goal
+    return;
+  }
+  if (d.best) {
+    ++detours_;
+    best_left_ = (q - *d.best).cwiseAbs().maxCoeff();
+    progress_at_ = t;
+  }
+  unreachable_ = !d.best;
+  target_ = d.best;
+}
+
+BranchGuide::Decision BranchGuide::decide(const Vec7& q, const std::vector<Pose>& goals, const MotionObstacles& obstacles,
+                                          const std::optional<Vec7>& target) const {
   const EnvironmentDistance table = [&](const Eigen::Vector3d& p) {
     return obstacles.table ? signedDistance(*obstacles.table, p) : std::numeric_limits<double>::infinity();
   };
@@ -84,36 +124,55 @@ std::optional<Vec7> BranchGuide::update(double t, const Vec7& q, const std::vect
     G.translation() += line_in_m_ * standoff.linear().col(2);
     return G;
   };
+  Decision d;
+  d.had_target = target.has_value();
   // Heading somewhere: keep going while that configuration still reaches a goal (the goals move with
   // the hand; IK from it follows them).
-  const Vec7 from = target_ ? *target_ : q;
+  const Vec7 from = target ? *target : q;
   for (const Pose& goal : goals) {
     const GraspReach r = feasibility_.check(grasp(goal), line_in_m_, environment, table, from, false);
     if (r.feasible) {
-      if (target_) target_ = r.q_standoff;
-      return target_;
+      d.reachable = true;
+      d.q_standoff = r.q_standoff;
+      return d;
     }
   }
   // No goal from here: the nearest clear configuration at any goal, those clear of the hand and
   // out of the camera's view first.
-  std::optional<Vec7> best;
   int best_penalty = 3;
   for (const Pose& goal : goals)
     for (const Vec7& s : feasibility_.clearStandoffs(grasp(goal), line_in_m_, environment, table, q)) {
       const int p = penalty(s);
-      if (!best || p < best_penalty || (p == best_penalty && (s - q).norm() < (*best - q).norm())) {
-        best = s;
+      if (!d.best || p < best_penalty || (p == best_penalty && (s - q).norm() < (*d.best - q).norm())) {
+        d.best = s;
         best_penalty = p;
       }
     }
-  if (best) {
-    ++detours_;
-    best_left_ = (q - *best).cwiseAbs().maxCoeff();
-    progress_at_ = t;
+  return d;
+}
+
+void BranchGuide::runAsync() {
+  while (!async_->stop.load()) {
+    if (async_->state.load(std::memory_order_acquire) != kCheckRequested) {
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
+      continue;
+    }
+    async_->decision = decide(async_->q, async_->goals, async_->obstacles, async_->from);
+    async_->state.store(kCheckDone, std::memory_order_release);
   }
-  unreachable_ = !best;
-  target_ = best;
-  return target_;
+}
+
+void BranchGuide::setAsync() {
+  if (async_) return;
+  async_ = std::make_unique<Async>();
+  async_->goals.reserve(PreparedGoals<float>::kMaxGoals);
+  async_->thread = std::thread([this] { runAsync(); });
+}
+
+BranchGuide::~BranchGuide() {
+  if (!async_) return;
+  async_->stop.store(true);
+  async_->thread.join();
 }
 
 }  // namespace handover

@@ -10,7 +10,10 @@
 // until within `arrive_rad` of it on every joint; then the pose goals again. Configurations clear of the
 // hand (HandObstacle) and out of the camera's view of the hand (the occlusion capsule) are preferred. No configuration, or a detour that
 // stops getting closer, makes the goals unreachable: the task gives them up.
+#include <atomic>
+#include <memory>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include "controller/common/config_fields.h"
@@ -40,6 +43,11 @@ class BranchGuide {
   // and `occlusion_radius` > 0, detours prefer standoffs out of the capsule from the camera to the hand.
   BranchGuide(const KinematicChain& chain, const CollisionModel& collision, const BranchGuideConfig& config,
               double line_in_m, double occlusion_radius);
+  ~BranchGuide();
+  // The real robot's loop: each check (IK from seeded starts, milliseconds) runs in the guide's own
+  // thread and its outcome is applied at the first update after it finished; update() itself is then
+  // cheap. Without it (the simulator, lockstep mocks) checks run inside update(), as measured.
+  void setAsync();
 
   void reset();
   // Each control period (time t): the configuration to head for, or nullopt to follow the pose goals.
@@ -49,6 +57,31 @@ class BranchGuide {
   bool unreachable() const { return unreachable_; }
 
  private:
+  // A check's outcome: a goal reachable from where the guide heads (and from there the standoff), or the
+  // best detour (none: unreachable).
+  struct Decision {
+    bool reachable = false, had_target = false;
+    Vec7 q_standoff = Vec7::Zero();
+    std::optional<Vec7> best;
+  };
+  Decision decide(const Vec7& q, const std::vector<Pose>& goals, const MotionObstacles& obstacles,
+                  const std::optional<Vec7>& target) const;
+  void apply(const Decision& d, double t, const Vec7& q);
+  enum : int { kCheckIdle, kCheckRequested, kCheckDone };
+  // The check's request and outcome, owned by the loop in kCheckIdle and kCheckDone, by the guide's
+  // thread in kCheckRequested.
+  struct Async {
+    std::atomic<int> state{kCheckIdle};
+    std::atomic<bool> stop{false};
+    Vec7 q = Vec7::Zero();
+    std::vector<Pose> goals;
+    MotionObstacles obstacles;
+    std::optional<Vec7> from;
+    Decision decision;
+    std::thread thread;
+  };
+  void runAsync();
+
   BranchGuideConfig config_;
   GraspFeasibility feasibility_;
   double line_in_m_, occlusion_radius_;
@@ -57,6 +90,7 @@ class BranchGuide {
   double best_left_ = 0, progress_at_ = 0;  // the detour's progress
   int detours_ = 0;
   bool unreachable_ = false;
+  std::unique_ptr<Async> async_;
 };
 
 }  // namespace handover
