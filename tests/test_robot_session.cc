@@ -23,13 +23,14 @@ namespace {
 thread_local bool counting = false;
 std::atomic<long> allocations{0};
 }  // namespace
-void* operator new(std::size_t n) {
+// Not inlined: GCC's -Wmismatched-new-delete would see the malloc and free inside and warn at -O1.
+__attribute__((noinline)) void* operator new(std::size_t n) {
   if (counting) allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+__attribute__((noinline)) void operator delete(void* p) noexcept { std::free(p); }
+__attribute__((noinline)) void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace handover {
 namespace {
