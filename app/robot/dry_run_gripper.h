@@ -1,5 +1,5 @@
 #pragma once
-// A dry run's gripper: actions are checked as the real one checks them and counted, but nothing moves;
+// A dry run's gripper: actions are checked as the real one checks them, but nothing moves;
 // it reports the real gripper's state.
 #include "controller/robot/gripper.h"
 
@@ -9,21 +9,17 @@ class DryRunGripper final : public Gripper {
  public:
   explicit DryRunGripper(Gripper& real, const GripperLimits& limits = {}) : real_(real), limits_(limits) {}
   bool move(double width, double speed) override {
-    ++actions_;
     return validMove(limits_, width, speed);
   }
   bool grasp(double width, double speed, double force, double eps_inner, double eps_outer) override {
-    ++actions_;
     return validGrasp(limits_, width, speed, force, eps_inner, eps_outer);
   }
   void stop() override {}
   GripperState readOnce() const override { return real_.readOnce(); }
-  int actions() const { return actions_; }
 
  private:
   Gripper& real_;
   GripperLimits limits_;
-  int actions_ = 0;
 };
 
 }  // namespace handover

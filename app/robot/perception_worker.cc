@@ -101,7 +101,6 @@ void PerceptionWorker::work(bool segment, bool grasps) {
     if (seg_found_) {
       const FrameJoints joints = frame_.joints.value_or(seg_joints_);
       stack_.segment(frame_.frame, joints.q, joints.gripper_width, seg_hand_, segmented_[seg_into_]);
-      ++frames_segmented_;
       ms_segmentation_.push_back(msSince(start));
     }
     segment_.state.store(kDone, std::memory_order_release);

@@ -43,7 +43,6 @@ class PerceptionWorker {
   // Wall-clock ms per call, by module; read after stop().
   const std::vector<double>& segmentationMs() const { return ms_segmentation_; }
   const std::vector<double>& graspMs() const { return ms_grasps_; }
-  int framesSegmented() const { return frames_segmented_; }
   // A frame that could not be read or used (an InputError from the source): the worker stops working.
   bool failed() const { return failed_.load(std::memory_order_acquire); }
   std::exception_ptr error() const { return failed() ? error_ : nullptr; }
@@ -75,7 +74,6 @@ class PerceptionWorker {
   int latest_ = -1;  // loop: the latest segmentation taken and not yet used for grasps
   std::vector<GraspCandidate> grasp_result_;
   std::vector<double> ms_segmentation_, ms_grasps_;
-  int frames_segmented_ = 0;
   std::atomic<bool> stop_{false};
   std::atomic<bool> failed_{false};
   std::exception_ptr error_;

@@ -39,9 +39,10 @@ BranchGuide::BranchGuide(const KinematicChain& chain, const CollisionModel& coll
 void BranchGuide::reset() {
   target_.reset();
   checked_at_ = -1e9;
-  if (async_) {  // a check in flight was for the motion before: wait it out (rare: a reset) and drop it
-    while (async_->state.load(std::memory_order_acquire) == kCheckRequested) std::this_thread::yield();
-    async_->state.store(kCheckIdle, std::memory_order_release);
+  if (async_) {  // a check in flight was for the motion before: its outcome is dropped when it comes
+    const int state = async_->state.load(std::memory_order_acquire);
+    if (state == kCheckDone) async_->state.store(kCheckIdle, std::memory_order_release);
+    discard_ = state == kCheckRequested;
   }
   unreachable_ = false;
 }
@@ -66,7 +67,8 @@ std::optional<Vec7> BranchGuide::update(double t, const Vec7& q, const std::vect
   }
   if (async_) {  // the real robot's loop: the check runs in the guide's thread, its outcome applied when ready
     if (async_->state.load(std::memory_order_acquire) == kCheckDone) {
-      apply(async_->decision, t, q);
+      if (!discard_) apply(async_->decision, t, q);
+      discard_ = false;
       async_->state.store(kCheckIdle, std::memory_order_release);
       return target_;
     }

@@ -91,6 +91,7 @@ class BranchGuide {
   int detours_ = 0;
   bool unreachable_ = false;
   std::unique_ptr<Async> async_;
+  bool discard_ = false;  // loop thread: the check in flight was asked before reset()
 };
 
 }  // namespace handover

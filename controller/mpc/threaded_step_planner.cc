@@ -29,7 +29,6 @@ void ThreadedStepPlanner::run() {
       continue;
     }
     lock.unlock();
-    const auto start = std::chrono::steady_clock::now();
     try {
       if (request_.reset) mppi_.reset();
       result_ = optimiseStep(mppi_, proposer_, request_.q, request_.dq, request_.goals);
@@ -39,8 +38,6 @@ void ThreadedStepPlanner::run() {
       return;  // every plan from now on is late: the watchdog stops the robot
     }
     iterations_.fetch_add(mppi_.config().iterations_per_step, std::memory_order_relaxed);
-    last_ms_.store(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(),
-                   std::memory_order_relaxed);
     state_.store(kDone, std::memory_order_release);
     done_.notify_one();
     lock.lock();

@@ -34,8 +34,6 @@ class ThreadedStepPlanner final : public StepPlanner {
   // The optimisation threw (its message in error()): every plan is late from then on.
   bool failed() const { return failed_.load(std::memory_order_acquire); }
   const std::string& error() const { return error_; }  // once failed()
-  // Wall-clock ms of the last optimisation (written by the planner thread).
-  double lastPlanMs() const { return last_ms_.load(std::memory_order_relaxed); }
 
  private:
   enum State : int { kIdle, kRequested, kDone };
@@ -55,7 +53,6 @@ class ThreadedStepPlanner final : public StepPlanner {
   std::atomic<int> state_{kIdle};
   std::atomic<bool> stop_{false};
   std::atomic<int> iterations_{0};
-  std::atomic<double> last_ms_{0};
   std::atomic<bool> failed_{false};
   std::string error_;
   bool reset_pending_ = false;   // loop thread: the next request starts a fresh plan
