@@ -61,9 +61,11 @@ BENCHMARK(BM_MppiIteration)->Name("BM_MppiIterationTwoThreads")->Arg(2)->Unit(be
 
 // The same iteration with the episode's line proposal computed and evaluated as one particle (what the
 // MPC does once per 20 ms control step).
+// range(0): threads.
 void BM_MppiIterationWithProposal(benchmark::State& state) {
   Problem p;
   MppiConfig config;
+  config.threads = static_cast<int>(state.range(0));
   Mppi mppi(p.chain, p.collision, config);
   const auto proposer = lineProposer(p.chain, config.dt);
   const Vec7 q = pandaHome(), dq = Vec7::Zero();
@@ -76,7 +78,8 @@ void BM_MppiIterationWithProposal(benchmark::State& state) {
   }
   unit.report(state);
 }
-BENCHMARK(BM_MppiIterationWithProposal)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_MppiIterationWithProposal)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_MppiIterationWithProposal)->Name("BM_MppiIterationWithProposalTwoThreads")->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
 // A plain iteration once the plan heads for the goal (warmed up with proposals): the arm sweeps toward
 // the hand sphere, so the collision terms cull less than from a plan at rest.
@@ -99,6 +102,50 @@ void BM_MppiIterationMovingPlan(benchmark::State& state) {
   unit.report(state);
 }
 BENCHMARK(BM_MppiIterationMovingPlan)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+
+// The moving plan's iteration with one cost term switched off (range(0): its index in costTermNames()):
+// the difference to BM_MppiIterationMovingPlan is that term's share of an iteration, culling included.
+void BM_MppiIterationMovingPlanWithout(benchmark::State& state) {
+  Problem p;
+  MppiConfig config;
+  CostsConfig costs;
+  const std::string name = costTermNames().at(state.range(0));
+  setTermEnabled(costs, name, false);
+  Mppi mppi(p.chain, p.collision, config, costs);
+  const auto proposer = lineProposer(p.chain, config.dt);
+  const Vec7 q = pandaHome(), dq = Vec7::Zero();
+  for (int i = 0; i < 50; ++i) {
+    mppi.propose(proposer(q, dq, p.goals));
+    mppi.iterate(q, dq, p.goals);
+  }
+  LocalYardstick unit;
+  for (auto _ : state) {
+    mppi.iterate(q, dq, p.goals);
+    benchmark::DoNotOptimize(mppi.firstAction());
+    unit.between(state);
+  }
+  unit.report(state);
+  state.SetLabel("without " + name);
+}
+BENCHMARK(BM_MppiIterationMovingPlanWithout)->DenseRange(0, 10)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
+
+// The iteration with every cost term switched off: sampling, kinematics and the update, the floor under
+// the terms.
+void BM_MppiIterationNoTerms(benchmark::State& state) {
+  Problem p;
+  CostsConfig costs;
+  for (const std::string& name : costTermNames()) setTermEnabled(costs, name, false);
+  Mppi mppi(p.chain, p.collision, MppiConfig{}, costs);
+  const Vec7 q = pandaHome(), dq = Vec7::Zero();
+  LocalYardstick unit;
+  for (auto _ : state) {
+    mppi.iterate(q, dq, p.goals);
+    benchmark::DoNotOptimize(mppi.firstAction());
+    unit.between(state);
+  }
+  unit.report(state);
+}
+BENCHMARK(BM_MppiIterationNoTerms)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
 
 void BM_LineProposal(benchmark::State& state) {
   Problem p;

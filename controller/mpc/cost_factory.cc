@@ -1,5 +1,7 @@
 #include "controller/mpc/cost_factory.h"
 
+#include <stdexcept>
+
 namespace handover {
 namespace {
 
@@ -71,6 +73,17 @@ const std::vector<std::string>& costTermNames() {
     return n;
   }();
   return names;
+}
+
+void setTermEnabled(CostsConfig& costs, const std::string& name, bool enabled) {
+  bool found = false;
+  forEachTerm(costs, [&](const char* term, auto& config, const auto&) {
+    if (name == term) {
+      config.enabled = enabled;
+      found = true;
+    }
+  });
+  if (!found) throw std::invalid_argument("unknown cost term '" + name + "'");
 }
 
 std::vector<std::unique_ptr<CostTerm>> makeCostTerms(const CostsConfig& costs, const RolloutKinematics& kin,

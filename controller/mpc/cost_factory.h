@@ -53,6 +53,9 @@ void fields(ConfigFields& f, CostsConfig& c);
 // Names of every known term, in the order they are evaluated.
 const std::vector<std::string>& costTermNames();
 
+// Switches the term of that name on or off; throws std::invalid_argument for an unknown name.
+void setTermEnabled(CostsConfig& costs, const std::string& name, bool enabled);
+
 // The enabled terms, in costTermNames() order.
 std::vector<std::unique_ptr<CostTerm>> makeCostTerms(const CostsConfig& costs, const RolloutKinematics& kin,
                                                      const JointLimits& limits);

@@ -1,5 +1,8 @@
 #include "controller/mpc/mpc_goals.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <stdexcept>
 
 namespace handover {
@@ -29,12 +32,14 @@ void PreparedGoals<S>::prepare(const MpcGoals& g) {
       }
       hand_cap_r[i] = static_cast<S>(c.radius);
     }
+    prepareHandBound();
   } else {
     num_hand_capsules = 0;
   }
   has_camera = g.camera.has_value();
   if (has_camera)
     for (int r = 0; r < 3; ++r) camera[r] = static_cast<S>((*g.camera)[r]);
+  if (has_camera && has_hand) camera_to_hand = geometry::Segment<S>(camera, hand_c);
   held_radius = static_cast<S>(g.held_radius);
   has_table = g.table.has_value();
   if (has_table)
@@ -42,6 +47,29 @@ void PreparedGoals<S>::prepare(const MpcGoals& g) {
       table_c[r] = static_cast<S>(g.table->centre[r]);
       table_h[r] = static_cast<S>(g.table->half_extents[r]);
     }
+}
+
+// Centred on the mean of the palm centre and the capsules' middles; the radius reaches every part's far
+// side, widened against float rounding of the centre.
+template <typename S>
+void PreparedGoals<S>::prepareHandBound() {
+  S sum[3] = {hand_c[0], hand_c[1], hand_c[2]};
+  for (int i = 0; i < num_hand_capsules; ++i) {
+    hand_segment[i] = geometry::Segment<S>(hand_a[i], hand_b[i]);
+    for (int r = 0; r < 3; ++r) sum[r] += S(0.5) * (hand_a[i][r] + hand_b[i][r]);
+  }
+  for (int r = 0; r < 3; ++r) hand_bound_c[r] = sum[r] / S(1 + num_hand_capsules);
+  hand_bound_r = S(0);
+  auto reach = [&](const S* q, S radius) {
+    const S dx = q[0] - hand_bound_c[0], dy = q[1] - hand_bound_c[1], dz = q[2] - hand_bound_c[2];
+    hand_bound_r = std::max(hand_bound_r, std::sqrt(dx * dx + dy * dy + dz * dz) + radius);
+  };
+  reach(hand_c, hand_r);
+  for (int i = 0; i < num_hand_capsules; ++i) {
+    reach(hand_a[i], hand_cap_r[i]);
+    reach(hand_b[i], hand_cap_r[i]);
+  }
+  hand_bound_r *= S(1.00001);
 }
 
 template struct PreparedGoals<float>;

@@ -119,8 +119,13 @@ struct TableShape : OnePart<TableShape> {
   static S held(const PreparedGoals<S>& g) { return g.held_radius; }
   template <typename V, typename S>
   static V near2(const V p[3], const Params<S>& P) { return geometry::boxOutsideDistance2(p, P.c, P.h); }
+  // Only the height over (or under) the top: never more than the distance, and the arm is above the
+  // table's middle almost always.
   template <typename V, typename S>
-  static V cull2(const V p[3], const Params<S>& P) { return near2(p, P); }
+  static V cull2(const V p[3], const Params<S>& P) {
+    const V oz = simd::vmax(simd::vabs(p[2] - P.c[2]) - P.h[2], V{});
+    return oz * oz;
+  }
   template <typename V, typename S>
   static V distance(const V p[3], const Params<S>& P) { return geometry::boxDistance(p, P.c, P.h); }
   template <typename V, typename S>
@@ -145,25 +150,13 @@ struct HandShape {
   bool active(const PreparedGoals<S>& g) const { return g.has_hand; }
   template <typename S>
   Params<S> params(const PreparedGoals<S>& g) const {
-    Params<S> P{{g.hand_c[0], g.hand_c[1], g.hand_c[2]}, g.hand_r, true, g.num_hand_capsules, {}, {}, g.hand_r, {}, S(0)};
-    S sum[3] = {P.c[0], P.c[1], P.c[2]};
+    Params<S> P{{g.hand_c[0], g.hand_c[1], g.hand_c[2]}, g.hand_r, true, g.num_hand_capsules, {}, {}, g.hand_r,
+                {g.hand_bound_c[0], g.hand_bound_c[1], g.hand_bound_c[2]}, g.hand_bound_r};
     for (int i = 0; i < P.n; ++i) {
-      P.capsule[i] = geometry::Segment<S>(g.hand_a[i], g.hand_b[i]);
+      P.capsule[i] = g.hand_segment[i];
       P.capsule_r[i] = g.hand_cap_r[i];
       P.largest = std::max(P.largest, P.capsule_r[i]);
-      for (int r = 0; r < 3; ++r) sum[r] += S(0.5) * (g.hand_a[i][r] + g.hand_b[i][r]);
     }
-    for (int r = 0; r < 3; ++r) P.bound_c[r] = sum[r] / S(1 + P.n);
-    auto reach = [&](const S* q, S radius) {
-      const S dx = q[0] - P.bound_c[0], dy = q[1] - P.bound_c[1], dz = q[2] - P.bound_c[2];
-      P.bound_r = std::max(P.bound_r, std::sqrt(dx * dx + dy * dy + dz * dz) + radius);
-    };
-    reach(P.c, P.r);
-    for (int i = 0; i < P.n; ++i) {
-      reach(g.hand_a[i], P.capsule_r[i]);
-      reach(g.hand_b[i], P.capsule_r[i]);
-    }
-    P.bound_r *= S(1.00001);  // float rounding of the centre must not make the bound miss a part
     return P;
   }
   template <typename V, typename S>
@@ -238,7 +231,7 @@ struct OcclusionShape : OnePart<OcclusionShape> {
   bool active(const PreparedGoals<S>& g) const { return g.has_camera && g.has_hand; }
   template <typename S>
   Params<S> params(const PreparedGoals<S>& g) const {
-    return {geometry::Segment<S>(g.camera, g.hand_c), static_cast<S>(radius)};
+    return {g.camera_to_hand, static_cast<S>(radius)};
   }
   template <typename S>
   static S size(const Params<S>& P) { return P.radius; }
