@@ -21,9 +21,9 @@ struct GraspSelectionConfig {
   double w_reach = 1.0, reach_scale = 0.1;  // a typical weighted manipulability near the handover zone
   double min_reachability = 0.02;           // with a model: below this a grasp is not considered
   double rotation_weight = 0.2;             // m per rad in d(., .)
-  // The -R methods' model: ik (IkReachability, solved per grasp) or learned (the shipped MLP,
-  // scenes/models/reachability.mlp, trained by `handover train reachability`).
-  std::string reachability = "ik";
+  // The -R methods' model: learned (the paper's: the shipped MLP, scenes/models/reachability.mlp, trained
+  // by `handover train reachability`) or ik (IkReachability, solved per grasp).
+  std::string reachability = "learned";
 };
 void fields(ConfigFields& f, GraspSelectionConfig& c);
 

@@ -198,7 +198,7 @@ selection:
   reach_scale: 0.1
   min_reachability: 0.02           # -R methods: grasps below are not considered
   rotation_weight: 0.2             # m per rad in d(., .)
-  reachability: ik                 # -R methods' model: ik (solved per grasp) or learned (scenes/models/reachability.mlp)
+  reachability: learned            # -R methods' model: learned (scenes/models/reachability.mlp) or ik (solved per grasp)
 
 # The task-space attractor (methods attractor, attractor-r) and every method's straight lines in Grasp.
 reactive:
