@@ -5,9 +5,11 @@
 #include "controller/collision/collision_model.h"
 #include "controller/common/input_error.h"
 #include "controller/common/scenes_dir.h"
+#include "controller/learned/learned_reachability.h"
 #include "controller/pipeline/handover_pipeline.h"
 #include "controller/robot/mock_robot.h"
 #include "controller/robot/panda_constants.h"
+#include "controller/task/ik_reachability.h"
 
 namespace handover {
 namespace {
@@ -117,6 +119,17 @@ INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,
                            for (char& c : name) c = c == '-' ? '_' : c;
                            return name;
                          });
+
+// As the paper's -R variants: the learned model unless IK is configured; none without -R.
+TEST(HandoverPipeline, TheRMethodsSelectWithTheLearnedReachabilityUnlessIkIsConfigured) {
+  EXPECT_NE(dynamic_cast<const LearnedReachability*>(Rig("mpc-r").pipeline->reachability()), nullptr);
+  EXPECT_NE(dynamic_cast<const LearnedReachability*>(Rig("yang2021-r").pipeline->reachability()), nullptr);
+  PipelineConfig ik;
+  ik.selection.reachability = "ik";
+  EXPECT_NE(dynamic_cast<const IkReachability*>(Rig("mpc-r", ik).pipeline->reachability()), nullptr);
+  EXPECT_EQ(Rig("mpc").pipeline->reachability(), nullptr);
+  EXPECT_EQ(Rig("yang2021").pipeline->reachability(), nullptr);
+}
 
 TEST(HandoverPipeline, TheGoalSetMethodAsksForEveryDistinctGraspInBothFlips) {
   Rig goal_set("mpc-goalset"), single("mpc");

@@ -58,6 +58,8 @@ class HandoverPipeline {
   const TaskStateMachine& task() const { return *task_; }
   const MotionRequest& lastRequest() const { return request_; }
   const MotionObstacles& obstacles() const { return obstacles_; }
+  // The -R methods' reachability model (selection.reachability); null for the others.
+  const ReachabilityModel* reachability() const { return reachability_.get(); }
   // The motion's plans that were late (threaded MPC only): in a row now, and in all.
   int lateStepsInARow() const { return policy_->lateStepsInARow(); }
   int lateSteps() const { return policy_->lateSteps(); }
