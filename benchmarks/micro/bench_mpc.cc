@@ -36,6 +36,17 @@ struct Problem {
   }
 };
 
+// Plain iterations from home at rest, timed with the unit measured beside them.
+void timeIterations(benchmark::State& state, Mppi& mppi, const MpcGoals& goals) {
+  const Vec7 q = pandaHome(), dq = Vec7::Zero();
+  LocalYardstick unit;
+  for (auto _ : state) {
+    mppi.iterate(q, dq, goals);
+    benchmark::DoNotOptimize(mppi.firstAction());
+    unit.between(state);
+  }
+  unit.report(state);
+}
 
 // range(0): threads (the particle blocks split between them; results do not depend on it).
 void BM_MppiIteration(benchmark::State& state) {
@@ -43,14 +54,7 @@ void BM_MppiIteration(benchmark::State& state) {
   MppiConfig config;
   config.threads = static_cast<int>(state.range(0));
   Mppi mppi(p.chain, p.collision, config);
-  const Vec7 q = pandaHome(), dq = Vec7::Zero();
-  LocalYardstick unit;
-  for (auto _ : state) {
-    mppi.iterate(q, dq, p.goals);
-    benchmark::DoNotOptimize(mppi.firstAction());
-    unit.between(state);
-  }
-  unit.report(state);
+  timeIterations(state, mppi, p.goals);
   // Per rollout state: the inverse rate of particle-steps, in seconds (shown with the time unit's prefix).
   const double states = static_cast<double>(mppi.config().particles) * mppi.horizon();
   state.counters["s_per_particle_step"] = benchmark::Counter(states * static_cast<double>(state.iterations()),
@@ -81,36 +85,10 @@ void BM_MppiIterationWithProposal(benchmark::State& state) {
 BENCHMARK(BM_MppiIterationWithProposal)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 BENCHMARK(BM_MppiIterationWithProposal)->Name("BM_MppiIterationWithProposalTwoThreads")->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
-// A plain iteration once the plan heads for the goal (warmed up with proposals): the arm sweeps toward
-// the hand sphere, so the collision terms cull less than from a plan at rest.
-void BM_MppiIterationMovingPlan(benchmark::State& state) {
+// Iterations once the plan heads for the goal (warmed up with proposals), timed with the unit beside them.
+void timeMovingPlan(benchmark::State& state, const CostsConfig& costs) {
   Problem p;
   MppiConfig config;
-  Mppi mppi(p.chain, p.collision, config);
-  const auto proposer = lineProposer(p.chain, config.dt);
-  const Vec7 q = pandaHome(), dq = Vec7::Zero();
-  for (int i = 0; i < 50; ++i) {
-    mppi.propose(proposer(q, dq, p.goals));
-    mppi.iterate(q, dq, p.goals);
-  }
-  LocalYardstick unit;
-  for (auto _ : state) {
-    mppi.iterate(q, dq, p.goals);
-    benchmark::DoNotOptimize(mppi.firstAction());
-    unit.between(state);
-  }
-  unit.report(state);
-}
-BENCHMARK(BM_MppiIterationMovingPlan)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
-
-// The moving plan's iteration with one cost term switched off (range(0): its index in costTermNames()):
-// the difference to BM_MppiIterationMovingPlan is that term's share of an iteration, culling included.
-void BM_MppiIterationMovingPlanWithout(benchmark::State& state) {
-  Problem p;
-  MppiConfig config;
-  CostsConfig costs;
-  const std::string name = costTermNames().at(state.range(0));
-  setTermEnabled(costs, name, false);
   Mppi mppi(p.chain, p.collision, config, costs);
   const auto proposer = lineProposer(p.chain, config.dt);
   const Vec7 q = pandaHome(), dq = Vec7::Zero();
@@ -118,13 +96,21 @@ void BM_MppiIterationMovingPlanWithout(benchmark::State& state) {
     mppi.propose(proposer(q, dq, p.goals));
     mppi.iterate(q, dq, p.goals);
   }
-  LocalYardstick unit;
-  for (auto _ : state) {
-    mppi.iterate(q, dq, p.goals);
-    benchmark::DoNotOptimize(mppi.firstAction());
-    unit.between(state);
-  }
-  unit.report(state);
+  timeIterations(state, mppi, p.goals);
+}
+
+// A plain iteration of the moving plan: the arm sweeps toward the hand sphere, so the collision terms
+// cull less than from a plan at rest.
+void BM_MppiIterationMovingPlan(benchmark::State& state) { timeMovingPlan(state, CostsConfig{}); }
+BENCHMARK(BM_MppiIterationMovingPlan)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+
+// The moving plan's iteration with one cost term switched off (range(0): its index in costTermNames()):
+// the difference to BM_MppiIterationMovingPlan is that term's share of an iteration, culling included.
+void BM_MppiIterationMovingPlanWithout(benchmark::State& state) {
+  CostsConfig costs;
+  const std::string name = costTermNames().at(state.range(0));
+  setTermEnabled(costs, name, false);
+  timeMovingPlan(state, costs);
   state.SetLabel("without " + name);
 }
 BENCHMARK(BM_MppiIterationMovingPlanWithout)->DenseRange(0, 10)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
@@ -136,14 +122,7 @@ void BM_MppiIterationNoTerms(benchmark::State& state) {
   CostsConfig costs;
   for (const std::string& name : costTermNames()) setTermEnabled(costs, name, false);
   Mppi mppi(p.chain, p.collision, MppiConfig{}, costs);
-  const Vec7 q = pandaHome(), dq = Vec7::Zero();
-  LocalYardstick unit;
-  for (auto _ : state) {
-    mppi.iterate(q, dq, p.goals);
-    benchmark::DoNotOptimize(mppi.firstAction());
-    unit.between(state);
-  }
-  unit.report(state);
+  timeIterations(state, mppi, p.goals);
 }
 BENCHMARK(BM_MppiIterationNoTerms)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
 
