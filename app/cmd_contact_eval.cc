@@ -35,6 +35,9 @@ Command addContactEval(CLI::App& app) {
   c->add_option("--probability", o->probability, "the learned detector fires at this probability")->capture_default_str()->check(CLI::Range(0.01, 0.99));
   c->add_flag("--windows", o->windows, "also write DIR/windows.csv: every window's trial, time from the reset, label, the "
                                        "threshold detector's output and the 100 signals");
+  c->add_option("--moving-start", o->data.moving_start, "fraction of trials whose line starts at the Grasp state's standoff "
+                                                        "tolerance with the arm still moving (as after an MPC approach)")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
   c->add_option("--jobs", o->data.jobs, "threads simulating the trials")->capture_default_str()->check(CLI::Range(1, 256));
   return [o] {
     namespace fs = std::filesystem;

@@ -3,6 +3,8 @@
 // simulated dataset is seeded and labelled by the simulator's contacts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -280,6 +282,39 @@ TEST(ContactDataset, IsSeededWhateverTheJobsAndLabelledBySimulatedContact) {
   EXPECT_TRUE(onset);
   o.seed = 6;
   EXPECT_NE(makeContactDataset(o, chain, pool).samples[300].window, one.samples[300].window) << "another seed, other trials";
+}
+
+// As the Grasp state's line after an MPC approach: it starts at the standoff tolerance with the arm moving.
+TEST(ContactDataset, AMovingStartBeginsTheLineWithTheArmStillMoving) {
+  const std::string scenes = scenesDir();
+  const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenes));
+  const std::vector<Scenario> pool{loadScenario(scenes + "/scenarios/location_cracker_box_center_side.yaml", scenes),
+                                   loadScenario(scenes + "/scenarios/location_banana_center_middle.yaml", scenes)};
+  ContactDatasetOptions o;
+  o.samples = 2400;
+  o.seed = 5;
+  // The joint speed of each trial's first window ending at or after the reset, the median over the trials
+  // (a trial from rest whose arm did not settle in 3 s starts moving too).
+  auto speedAtReset = [](const ContactDataset& d, bool moving) {
+    std::vector<double> speeds;
+    for (const ContactTrial& t : d.trials) {
+      EXPECT_EQ(t.moving_start, moving) << t.trial;
+      for (const ContactSample& s : d.samples)
+        if (s.trial == t.trial && s.time >= 0) {
+          speeds.push_back(Eigen::Map<const Eigen::VectorXf>(&s.window[4 * kContactSignals], 7).norm());
+          break;
+        }
+    }
+    EXPECT_GT(speeds.size(), 3u);
+    std::sort(speeds.begin(), speeds.end());
+    return speeds.empty() ? 0.0 : speeds[speeds.size() / 2];
+  };
+  const double rest = speedAtReset(makeContactDataset(o, chain, pool), false);
+  o.moving_start = 1;
+  const double moving = speedAtReset(makeContactDataset(o, chain, pool), true);
+  std::printf("joint speed at the reset, median: %.3f rad/s from rest, %.3f moving\n", rest, moving);
+  EXPECT_GT(moving, 3 * rest);
+  EXPECT_GT(moving, 0.15);
 }
 
 TEST(ShippedContactModel, LoadsWithThePapersWindow) {

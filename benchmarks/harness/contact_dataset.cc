@@ -125,7 +125,14 @@ TrialOutput runTrial(int index, const ContactDatasetOptions& o, const KinematicC
   const double line_m = (line_end.translation() - start.standoff.translation()).norm();
   const double line_cap_s = line_m / t.line_speed + 0.6;
   const double arrive = handover->human().motion().handoverPoseTime();
-  const double move_from = std::max(0.0, arrive - range(0.3, 1.2));
+  double move_from = std::max(0.0, arrive - range(0.3, 1.2));
+  t.moving_start = o.moving_start > 0 && u(rng) < o.moving_start;
+  if (t.moving_start) move_from = arrive;
+  // The Grasp state's standoff tolerance (task: 3 cm, 20 degrees).
+  auto atStandoffTolerance = [&](const RobotState& st) {
+    const double angle = Eigen::AngleAxisd(st.O_T_EE.linear().transpose() * start.standoff.linear()).angle();
+    return (st.O_T_EE.translation() - start.standoff.translation()).norm() < 0.03 && angle < 20.0 * M_PI / 180.0;
+  };
 
   enum class Phase { kHome, kMove, kWait, kLine, kHold, kBackOut, kDone } phase = Phase::kHome;
   double phase_start = 0, reset_time = -1, pull_at = -1, last_touch = -1e9;
@@ -149,7 +156,13 @@ TrialOutput runTrial(int index, const ContactDatasetOptions& o, const KinematicC
         // The attractor the Approach's baseline uses: accelerating, in free space.
         request.kind = MotionRequest::Kind::kPoseGoals;
         request.tcp_goals = {start.standoff};
-        if (((state.O_T_EE.translation() - start.standoff.translation()).norm() < 0.005 && now >= arrive) || now - phase_start > 3.0) {
+        if (t.moving_start && atStandoffTolerance(state)) {
+          reset_time = now;
+          threshold.reset(state);
+          if (t.pull) pull_at = now + pull_fraction * (line_m / t.line_speed);
+          enter(Phase::kLine, now);
+        } else if (((state.O_T_EE.translation() - start.standoff.translation()).norm() < 0.005 && now >= arrive) ||
+                   now - phase_start > 3.0) {
           reset_time = now;
           threshold.reset(state);
           enter(Phase::kWait, now);

@@ -38,6 +38,7 @@ struct ContactTrial {
   double threshold_fired = -1;  // s from the reset to the threshold detector's first firing; -1: never
   double line_speed = 0, depth = 0;  // m/s; m past the grasp pose the line aims (negative: short of it)
   bool push = false, pull = false, back_out = false, off_centre = false;
+  bool moving_start = false;  // the line began at the Grasp state's standoff tolerance, the arm still moving
 };
 
 struct ContactDataset {
@@ -52,6 +53,11 @@ struct ContactDatasetOptions {
   double period_s = 0.01;     // between a window's samples
   int stride = 1;             // keep every stride-th window of a trial (more trials for the same count)
   ForceThresholdConfig threshold;  // the detector compared against
+  // Trials whose line starts as the Grasp state's does after an MPC approach: the move begins when the
+  // hand is in place and the line the moment the TCP is within 3 cm and 20 degrees of the standoff, the
+  // arm still moving, no wait (the others start it from rest). Drawn after every other choice of a
+  // trial, so at 0 the set is the one made without it.
+  double moving_start = 0;
   int jobs = 1;
 };
 
