@@ -294,27 +294,30 @@ TEST(ContactDataset, AMovingStartBeginsTheLineWithTheArmStillMoving) {
   o.samples = 2400;
   o.seed = 5;
   // The joint speed of each trial's first window ending at or after the reset, the median over the trials
-  // (a trial from rest whose arm did not settle in 3 s starts moving too).
+  // that ran and started as `moving` says (a trial from rest whose arm did not settle in 3 s starts moving
+  // too; a moving-start one whose arm never came within the tolerance starts from rest).
   auto speedAtReset = [](const ContactDataset& d, bool moving) {
     std::vector<double> speeds;
-    for (const ContactTrial& t : d.trials) {
-      EXPECT_EQ(t.moving_start, moving) << t.trial;
+    for (const ContactTrial& t : d.trials)
       for (const ContactSample& s : d.samples)
         if (s.trial == t.trial && s.time >= 0) {
-          speeds.push_back(Eigen::Map<const Eigen::VectorXf>(&s.window[4 * kContactSignals], 7).norm());
+          if (t.moving_start == moving) speeds.push_back(Eigen::Map<const Eigen::VectorXf>(&s.window[4 * kContactSignals], 7).norm());
           break;
         }
-    }
-    EXPECT_GT(speeds.size(), 3u);
     std::sort(speeds.begin(), speeds.end());
-    return speeds.empty() ? 0.0 : speeds[speeds.size() / 2];
+    return speeds;
   };
-  const double rest = speedAtReset(makeContactDataset(o, chain, pool), false);
+  const std::vector<double> rest = speedAtReset(makeContactDataset(o, chain, pool), false);
   o.moving_start = 1;
-  const double moving = speedAtReset(makeContactDataset(o, chain, pool), true);
-  std::printf("joint speed at the reset, median: %.3f rad/s from rest, %.3f moving\n", rest, moving);
-  EXPECT_GT(moving, 3 * rest);
-  EXPECT_GT(moving, 0.15);
+  const ContactDataset with = makeContactDataset(o, chain, pool);
+  const std::vector<double> moving = speedAtReset(with, true);
+  EXPECT_TRUE(speedAtReset(with, false).size() <= 1) << "nearly every trial that ran started moving";
+  ASSERT_GE(rest.size(), 3u);
+  ASSERT_GE(moving.size(), 3u);
+  const double r = rest[rest.size() / 2], m = moving[moving.size() / 2];
+  std::printf("joint speed at the reset, median: %.3f rad/s from rest, %.3f moving\n", r, m);
+  EXPECT_GT(m, 3 * r);
+  EXPECT_GT(m, 0.15);
 }
 
 TEST(ShippedContactModel, LoadsWithThePapersWindow) {

@@ -255,5 +255,16 @@ TEST_F(MppiTest, ConfigErrorsNameTheKey) {
   EXPECT_THROW(CollisionModel::fromYamlFile(kScenes + "/panda/panda.urdf", chain_), InputError);
 }
 
+// setTermEnabled switches exactly the named term; an unknown name is refused.
+TEST_F(MppiTest, ATermSwitchedOffByNameIsNotBuilt) {
+  CostsConfig costs;
+  setTermEnabled(costs, "occlusion", false);
+  RolloutKinematics kin(chain_, collision_);
+  const auto terms = makeCostTerms(costs, kin, chain_.limits());
+  EXPECT_EQ(terms.size(), costTermNames().size() - 1);
+  for (const auto& t : terms) EXPECT_NE(t->name(), "occlusion");
+  EXPECT_THROW(setTermEnabled(costs, "no_such_term", false), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace handover

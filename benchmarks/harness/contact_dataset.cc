@@ -163,6 +163,7 @@ TrialOutput runTrial(int index, const ContactDatasetOptions& o, const KinematicC
           enter(Phase::kLine, now);
         } else if (((state.O_T_EE.translation() - start.standoff.translation()).norm() < 0.005 && now >= arrive) ||
                    now - phase_start > 3.0) {
+          t.moving_start = false;  // never within the tolerance: from rest after all
           reset_time = now;
           threshold.reset(state);
           enter(Phase::kWait, now);

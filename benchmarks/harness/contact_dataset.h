@@ -38,7 +38,9 @@ struct ContactTrial {
   double threshold_fired = -1;  // s from the reset to the threshold detector's first firing; -1: never
   double line_speed = 0, depth = 0;  // m/s; m past the grasp pose the line aims (negative: short of it)
   bool push = false, pull = false, back_out = false, off_centre = false;
-  bool moving_start = false;  // the line began at the Grasp state's standoff tolerance, the arm still moving
+  // The line began at the Grasp state's standoff tolerance, the arm still moving (drawn so, and the arm came
+  // within the tolerance in 3 s; else it started from rest and this is false).
+  bool moving_start = false;
 };
 
 struct ContactDataset {

@@ -22,7 +22,8 @@ nlohmann::json contactEvaluation(const ContactDataset& data, const std::vector<d
 
 // label,probability: one row per window.
 std::string contactPredictionsCsv(const ContactDataset& data, const std::vector<double>& probability);
-// trial,scenario,onset_s,learned_fired_s,threshold_fired_s,line_speed,depth,push,pull,back_out,off_centre
+// trial,scenario,onset_s,contact_at_reset,learned_fired_s,threshold_fired_s,line_speed,depth,push,pull,back_out,
+// off_centre,moving_start
 std::string contactTrialsCsv(const ContactDataset& data, const std::vector<double>& probability, double fire_probability);
 
 }  // namespace handover

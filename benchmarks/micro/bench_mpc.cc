@@ -113,7 +113,7 @@ void BM_MppiIterationMovingPlanWithout(benchmark::State& state) {
   timeMovingPlan(state, costs);
   state.SetLabel("without " + name);
 }
-BENCHMARK(BM_MppiIterationMovingPlanWithout)->DenseRange(0, 10)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
+BENCHMARK(BM_MppiIterationMovingPlanWithout)->DenseRange(0, static_cast<int>(costTermNames().size()) - 1)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
 
 // The iteration with every cost term switched off: sampling, kinematics and the update, the floor under
 // the terms.
