@@ -249,11 +249,18 @@ TEST(ContactMetrics, AurocCountsAndLatency) {
   EXPECT_NEAR(s.median_ms, 40, 1e-9);
 }
 
+// The arm and two scenarios the dataset tests draw their trials from.
+struct TrialPool {
+  std::string scenes = scenesDir();
+  KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenes));
+  std::vector<Scenario> scenarios{loadScenario(scenes + "/scenarios/location_cracker_box_center_side.yaml", scenes),
+                                  loadScenario(scenes + "/scenarios/location_banana_center_middle.yaml", scenes)};
+};
+
 TEST(ContactDataset, IsSeededWhateverTheJobsAndLabelledBySimulatedContact) {
-  const std::string scenes = scenesDir();
-  const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenes));
-  const std::vector<Scenario> pool{loadScenario(scenes + "/scenarios/location_cracker_box_center_side.yaml", scenes),
-                                   loadScenario(scenes + "/scenarios/location_banana_center_middle.yaml", scenes)};
+  const TrialPool tp;
+  const KinematicChain& chain = tp.chain;
+  const std::vector<Scenario>& pool = tp.scenarios;
   ContactDatasetOptions o;
   o.samples = 900;
   o.seed = 5;
@@ -286,10 +293,9 @@ TEST(ContactDataset, IsSeededWhateverTheJobsAndLabelledBySimulatedContact) {
 
 // As the Grasp state's line after an MPC approach: it starts at the standoff tolerance with the arm moving.
 TEST(ContactDataset, AMovingStartBeginsTheLineWithTheArmStillMoving) {
-  const std::string scenes = scenesDir();
-  const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenes));
-  const std::vector<Scenario> pool{loadScenario(scenes + "/scenarios/location_cracker_box_center_side.yaml", scenes),
-                                   loadScenario(scenes + "/scenarios/location_banana_center_middle.yaml", scenes)};
+  const TrialPool tp;
+  const KinematicChain& chain = tp.chain;
+  const std::vector<Scenario>& pool = tp.scenarios;
   ContactDatasetOptions o;
   o.samples = 2400;
   o.seed = 5;

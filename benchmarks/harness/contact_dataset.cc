@@ -156,17 +156,17 @@ TrialOutput runTrial(int index, const ContactDatasetOptions& o, const KinematicC
         // The attractor the Approach's baseline uses: accelerating, in free space.
         request.kind = MotionRequest::Kind::kPoseGoals;
         request.tcp_goals = {start.standoff};
-        if (t.moving_start && atStandoffTolerance(state)) {
-          reset_time = now;
-          threshold.reset(state);
-          if (t.pull) pull_at = now + pull_fraction * (line_m / t.line_speed);
-          enter(Phase::kLine, now);
-        } else if (((state.O_T_EE.translation() - start.standoff.translation()).norm() < 0.005 && now >= arrive) ||
-                   now - phase_start > 3.0) {
-          t.moving_start = false;  // never within the tolerance: from rest after all
-          reset_time = now;
-          threshold.reset(state);
-          enter(Phase::kWait, now);
+        {
+          const bool moving = t.moving_start && atStandoffTolerance(state);
+          const bool settled = ((state.O_T_EE.translation() - start.standoff.translation()).norm() < 0.005 && now >= arrive) ||
+                               now - phase_start > 3.0;
+          if (moving || settled) {
+            t.moving_start = moving;  // one that never came within the tolerance started from rest after all
+            reset_time = now;
+            threshold.reset(state);
+            if (moving && t.pull) pull_at = now + pull_fraction * (line_m / t.line_speed);
+            enter(moving ? Phase::kLine : Phase::kWait, now);
+          }
         }
         break;
       case Phase::kWait:
