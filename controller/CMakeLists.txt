@@ -48,5 +48,5 @@ add_library(handover_motion motion/branch_guide.cc motion/line_proposal.cc motio
 target_link_libraries(handover_motion PUBLIC handover_mpc handover_task)
 
 # The handover pipeline: methods and the wiring of task, selection and motion.
-add_library(handover_pipeline pipeline/handover_pipeline.cc pipeline/hand_obstacle_model.cc pipeline/methods.cc pipeline/pipeline_config.cc pipeline/speed_scale.cc)
+add_library(handover_pipeline pipeline/handover_pipeline.cc pipeline/hand_obstacle_model.cc pipeline/methods.cc pipeline/motion_stack.cc pipeline/pipeline_config.cc pipeline/speed_scale.cc)
 target_link_libraries(handover_pipeline PUBLIC handover_motion handover_task handover_learned)

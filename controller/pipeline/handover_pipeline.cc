@@ -1,16 +1,11 @@
 #include "controller/pipeline/handover_pipeline.h"
 
-#include "controller/motion/rmpflow_policy.h"
-
 #include "controller/common/input_error.h"
 #include "controller/common/scenes_dir.h"
 #include "controller/common/scoped_timer.h"
 #include "controller/kinematics/inverse_kinematics.h"
 #include "controller/learned/learned_contact.h"
 #include "controller/learned/learned_reachability.h"
-#include "controller/motion/mpc_policy.h"
-#include "controller/motion/reactive_policy.h"
-#include "controller/mpc/mppi.h"
 #include "controller/robot/panda_constants.h"
 #include "controller/task/ik_reachability.h"
 
@@ -57,20 +52,7 @@ HandoverPipeline::HandoverPipeline(const PipelineConfig& config, const Method& m
   task_ = std::make_unique<TaskStateMachine>(task_config, selector_, *contact_, gripper, q_home, place.q);
 
   // The methods differ in their motion: the MPC, RMPflow, or the task-space attractor.
-  const double dt = robot.period();
-  if (method.motion == Motion::mpc) {
-    MppiConfig mppi_config = config.mppi;
-    mppi_config.seed = seed;
-    mppi_ = std::make_unique<Mppi>(chain, collision, mppi_config, config.costs);
-    policy_ = std::make_unique<MpcPolicy>(*mppi_, chain, collision, config.reactive, config.proposal, config.branch_guide,
-                                          config.task.standoff_m,
-                                          config.costs.occlusion.enabled ? config.costs.occlusion.params.radius : -1.0,
-                                          q_home, dt, threading);
-  } else if (method.motion == Motion::rmpflow) {
-    policy_ = std::make_unique<RmpflowPolicy>(chain, collision, config.rmpflow, config.reactive, q_home, dt);
-  } else {
-    policy_ = std::make_unique<ReactivePolicy>(chain, config.reactive, q_home, dt, &collision);
-  }
+  motion_ = makeMotionStack(config, method.motion, chain, collision, q_home, robot.period(), seed, threading);
   obstacles_.table = scene.table;
   obstacles_.camera = scene.camera;
 
@@ -103,7 +85,7 @@ ReturnType HandoverPipeline::update(const RobotState& state) {
   // From the robot's commanded state: at the start, and after a refused command, when the robot holds
   // still at its last accepted setpoint (planning on from the refused motion would be refused again).
   if (!started_ || state.command_rejected) {
-    policy_->reset(state);
+    motion_.policy->reset(state);
     started_ = true;
   }
   {
@@ -113,9 +95,9 @@ ReturnType HandoverPipeline::update(const RobotState& state) {
   JointVelocities command;
   {
     ScopedTimer timer(*ms_motion_);
-    command = policy_->update(state, request_, obstacles_);
+    command = motion_.policy->update(state, request_, obstacles_);
   }
-  if (policy_->goalsUnreachable()) task_->giveUpOnTarget(state.time, "no configuration reaches it");
+  if (motion_.policy->goalsUnreachable()) task_->giveUpOnTarget(state.time, "no configuration reaches it");
   return robot_.write(command);
 }
 

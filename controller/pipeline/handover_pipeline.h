@@ -18,6 +18,7 @@
 #include "controller/motion/motion_policy.h"
 #include "controller/mpc/mpc_controller.h"
 #include "controller/pipeline/methods.h"
+#include "controller/pipeline/motion_stack.h"
 #include "controller/pipeline/pipeline_config.h"
 #include "controller/robot/gripper.h"
 #include "controller/robot/robot_hardware.h"
@@ -27,8 +28,6 @@
 #include "controller/task/task_state_machine.h"
 
 namespace handover {
-
-class Mppi;
 
 // What is known of the robot's surroundings before the handover starts (base frame).
 struct PipelineScene {
@@ -61,8 +60,8 @@ class HandoverPipeline {
   // The -R methods' reachability model (selection.reachability); null for the others.
   const ReachabilityModel* reachability() const { return reachability_.get(); }
   // The motion's plans that were late (threaded MPC only): in a row now, and in all.
-  int lateStepsInARow() const { return policy_->lateStepsInARow(); }
-  int lateSteps() const { return policy_->lateSteps(); }
+  int lateStepsInARow() const { return motion_.policy->lateStepsInARow(); }
+  int lateSteps() const { return motion_.policy->lateSteps(); }
   // Wall-clock ms of every call, per module: grasp_selection, task, motion_mpc, motion_rmpflow or motion_attractor.
   const std::map<std::string, std::vector<double>>& computeTimes() const { return compute_ms_; }
   // Room for this many calls per module, so that a real robot's 1 kHz loop does not reallocate them.
@@ -76,8 +75,7 @@ class HandoverPipeline {
   GraspSelector selector_;
   std::unique_ptr<ContactDetector> contact_;  // contact.detector's
   std::unique_ptr<TaskStateMachine> task_;
-  std::unique_ptr<Mppi> mppi_;
-  std::unique_ptr<MotionPolicy> policy_;
+  MotionStack motion_;
   MotionObstacles obstacles_;
   double hand_time_ = -1;
   MotionRequest request_;
