@@ -2,6 +2,8 @@
 // and location_cracker_box_center_top timed out with zero grasp attempts for mpc (their grasps' standoffs
 // reachable only in another branch of the arm's configurations), and two scenarios of our own with the
 // cracker box held low by its top and turned 45 degrees. With the branch guide off, one of them stalls again.
+// rotation_banana stalled with its wrist turned 60-75 degrees off while the settling term hinged on the
+// goal's position alone (goal_velocity_cost.h).
 #include <gtest/gtest.h>
 
 #include "benchmarks/harness/episode_json.h"
@@ -46,11 +48,12 @@ constexpr const char* kTopLeft45 = "object: cracker_box\nholding: top\nlocation:
 
 INSTANTIATE_TEST_SUITE_P(
     StallCases, Converges,
-    ::testing::Values(Case{"location_pepper_bottle_center_cap", "", "mpc", 7.46},
-                      Case{"location_cracker_box_center_top", "", "mpc", 6.39},
+    ::testing::Values(Case{"location_pepper_bottle_center_cap", "", "mpc", 7.45},
+                      Case{"location_cracker_box_center_top", "", "mpc", 6.37},
                       Case{"location_pepper_bottle_center_cap", "", "mpc-goalset", 5.40},
                       Case{"top_centre_turned_45", kTopCentre45, "mpc", 6.87},  // 14.11 s without the guide
-                      Case{"top_left_turned_45", kTopLeft45, "mpc", 7.57}),
+                      Case{"top_left_turned_45", kTopLeft45, "mpc", 7.51},
+                      Case{"rotation_banana", "", "mpc", 4.73}),  // timed out with the settling hinge on position alone
     [](const ::testing::TestParamInfo<Case>& i) {
       std::string n = std::string(i.param.name) + "_" + i.param.method;
       for (char& ch : n)
@@ -65,6 +68,16 @@ TEST(Converges, WithoutTheBranchGuideTheTurnedTopGraspStalls) {
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.failure, "timeout");
   EXPECT_EQ(r.grasp_attempts, 0);
+}
+
+// The settling term hinged on the goal's position alone held the TCP 2-4 cm from the standoff with 60-75
+// degrees of wrist still to turn until the stall watch gave the grasp up.
+TEST(Converges, WithTheSettlingHingeOnPositionAloneTheTurnedBananaStalls) {
+  EpisodeConfig c = oracle();
+  c.pipeline.costs.goal_velocity.params.angle_radius_deg = 180;
+  const EpisodeResult r = runEpisode(loadScenario(kScenes + "/scenarios/rotation_banana.yaml", kScenes), "mpc", 1, c);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.failure, "timeout");
 }
 
 }  // namespace

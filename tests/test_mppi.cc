@@ -127,6 +127,37 @@ TEST_F(MppiTest, SimdCostsMatchTheDoubleReferenceTermByTerm) {
   for (size_t i = 0; i < nonzero.size(); ++i) EXPECT_GT(nonzero[i], 0) << mppi.terms()[i]->name();
 }
 
+// The settling hinge is about the goal's pose: at the goal's position with the wrist still turned by the
+// hinge's angle it is off, so the arm may turn; aligned it costs the joint speed in full.
+TEST(GoalVelocityCostTest, HingesOnTheGoalsOrientationAsWellAsItsPosition) {
+  MpcGoals goals;
+  goals.tcp_goals = {Pose::Identity()};
+  PreparedGoals<double> g;
+  g.prepare(goals);
+  auto k = std::make_unique<StepKinematics<double>>();
+  for (int j = 0; j < kDof; ++j) k->dq[j] = 0.5;
+  auto costAt = [&](double angle_deg, double angle_radius_deg) {
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(angle_deg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    for (int r = 0; r < 3; ++r) {
+      k->tcp_p[r] = r == 0 ? 0.03 : 0.0;  // 3 cm from the goal: the position hinge at 0.8
+      for (int c = 0; c < 3; ++c) k->tcp_R[r][c] = R(r, c);
+    }
+    GoalVelocityCostConfig config;
+    config.angle_radius_deg = angle_radius_deg;
+    double cost = 0;
+    GoalVelocityCost(config).add(*k, g, cost);
+    return cost;
+  };
+  const double full = 50 * 7 * 0.25 * 0.8;
+  EXPECT_NEAR(costAt(0, 60), full, 1e-9);
+  EXPECT_NEAR(costAt(70, 180), full, 1e-9) << "180: position alone, as STORM's";
+  EXPECT_EQ(costAt(60, 60), 0.0);
+  EXPECT_EQ(costAt(75, 60), 0.0);
+  const double half = costAt(30, 60);  // ||I - R||_F grows nearly linearly: about half the hinge at half the angle
+  EXPECT_GT(half, 0.45 * full);
+  EXPECT_LT(half, 0.55 * full);
+}
+
 TEST_F(MppiTest, CollisionTermsAreZeroAtHomeAndPositiveInContact) {
   Mppi mppi(chain_, collision_, MppiConfig{});
   MpcGoals goals;

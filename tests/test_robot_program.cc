@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -51,10 +52,11 @@ class RobotProgram : public ::testing::Test {
     sim_out_ = r.out;
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
-  static nlohmann::json robot(const std::string& name, const std::string& extra, int expected_code) {
+  // `expected_codes`: the exit codes the run may end with (0 done, 1 time limit).
+  static nlohmann::json robot(const std::string& name, const std::string& extra, std::set<int> expected_codes) {
     const fs::path out = dir_ / name;
     const auto r = runCli("robot --backend mock --frames " + (dir_ / "frames").string() + " --method mpc --out " + out.string() + " " + extra);
-    EXPECT_EQ(r.code, expected_code) << r.out;
+    EXPECT_TRUE(expected_codes.count(r.code)) << r.code << ": " << r.out;
     return readJson(out / "episode.json");
   }
   static fs::path dir_;
@@ -73,7 +75,7 @@ TEST_F(RobotProgram, ReplayedFramesGiveTheSimulatedTaskSequence) {
   ASSERT_TRUE(index["scene"].contains("table"));
 
   // The object between the fingers is 3 cm wide, so the mock's grasp holds and the task runs to its end.
-  const nlohmann::json robot_run = robot("replay", "--mock-object-width 0.03", 0);
+  const nlohmann::json robot_run = robot("replay", "--mock-object-width 0.03", {0});
   EXPECT_EQ(robot_run["outcome"], "done");
   EXPECT_EQ(robot_run["rejected_commands"], 0);
   EXPECT_EQ(robot_run["late_plan_steps"], 0);  // lockstep
@@ -94,7 +96,7 @@ TEST_F(RobotProgram, ReplayedFramesGiveTheSimulatedTaskSequence) {
 
 TEST_F(RobotProgram, DryRunValidatesCommandsButMovesNothing) {
   ASSERT_EQ(sim_code_, 0) << sim_out_;
-  const nlohmann::json j = robot("dry", "--dry-run --mock-object-width 0.03", 1);
+  const nlohmann::json j = robot("dry", "--dry-run --mock-object-width 0.03", {1});
   EXPECT_TRUE(j["dry_run"].get<bool>());
   EXPECT_EQ(j["max_joint_travel_rad"].get<double>(), 0.0);
   EXPECT_EQ(j["peak_tcp_speed"].get<double>(), 0.0);
@@ -110,8 +112,9 @@ TEST_F(RobotProgram, DryRunValidatesCommandsButMovesNothing) {
 // slow for this recording's handover, so only the speeds are compared.)
 TEST_F(RobotProgram, SpeedScaleBoundsTheJointSpeeds) {
   ASSERT_EQ(sim_code_, 0) << sim_out_;
-  const nlohmann::json full = robot("full", "--mock-object-width 0.03", 0);
-  const nlohmann::json half = robot("half", "--mock-object-width 0.03 --speed-scale 0.5", 1);
+  const nlohmann::json full = robot("full", "--mock-object-width 0.03", {0});
+  // At half speed the replayed human does not wait: whether the handover is done in time is not the point.
+  const nlohmann::json half = robot("half", "--mock-object-width 0.03 --speed-scale 0.5", {0, 1});
   EXPECT_GT(full["peak_joint_speed_fraction"].get<double>(), 0.5);
   EXPECT_LE(half["peak_joint_speed_fraction"].get<double>(), 0.5 + 1e-9);
   EXPECT_GT(half["peak_joint_speed_fraction"].get<double>(), 0.3);  // it did move

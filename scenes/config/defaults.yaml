@@ -124,7 +124,7 @@ costs:
   pose_goal: {enabled: true, weight: 1, alpha_rot: 70, alpha_pos: 220}
   straight_line: {enabled: true, weight: 30, min_speed: 0.01, fade_distance: 0.1}
   joint_goal: {enabled: true, weight: 100}
-  goal_velocity: {enabled: true, weight: 50, radius: 0.15}
+  goal_velocity: {enabled: true, weight: 50, radius: 0.15, angle_radius_deg: 20}
   # tcp_radius >= 0 keeps the TCP point out too (the fingers carry no spheres); -1: off
   table_collision: {enabled: true, weight: 5000, margin: 0, tcp_radius: -1}
   hand_collision: {enabled: true, weight: 5000, margin: 0.03, tcp_radius: -1}
