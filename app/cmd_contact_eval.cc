@@ -3,6 +3,7 @@
 #include <memory>
 #include <thread>
 
+#include "app/contact_arrival_options.h"
 #include "app/commands.h"
 #include "benchmarks/harness/contact_evaluation.h"
 #include "benchmarks/harness/suite.h"
@@ -35,9 +36,7 @@ Command addContactEval(CLI::App& app) {
   c->add_option("--probability", o->probability, "the learned detector fires at this probability")->capture_default_str()->check(CLI::Range(0.01, 0.99));
   c->add_flag("--windows", o->windows, "also write DIR/windows.csv: every window's trial, time from the reset, label, the "
                                        "threshold detector's output and the 100 signals");
-  c->add_option("--moving-start", o->data.moving_start, "fraction of trials whose line starts at the Grasp state's standoff "
-                                                        "tolerance with the arm still moving (as after an MPC approach)")
-      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  addContactArrivalOptions(*c, o->data);
   c->add_option("--jobs", o->data.jobs, "threads simulating the trials")->capture_default_str()->check(CLI::Range(1, 256));
   return [o] {
     namespace fs = std::filesystem;
@@ -49,7 +48,8 @@ Command addContactEval(CLI::App& app) {
     d.period_s = net.period();
     const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenes));
     const std::vector<Scenario> scenarios = loadSuiteScenarios("perception", scenes);
-    const ContactDataset data = makeContactDataset(d, chain, scenarios);
+    const CollisionModel collision = CollisionModel::fromYamlFile(collisionSpheresPath(scenes), chain);
+    const ContactDataset data = makeContactDataset(d, chain, collision, scenarios);
     const std::vector<double> p = contactProbabilities(net, data);
     const nlohmann::json metrics = contactEvaluation(data, p, o->probability);
     std::vector<std::pair<fs::path, std::string>> files{{fs::path(o->out) / "predictions.csv", contactPredictionsCsv(data, p)},

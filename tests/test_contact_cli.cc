@@ -43,6 +43,10 @@ TEST(ContactEvalCli, WritesPredictionsOfAFreshSetAndRefusesABadModel) {
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find((dir / "bad.tcn").string()), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir / "never"));
+  r = runCli("contact-eval --seed 3 --samples 100 --method-arrival 1.5 --out " + (dir / "never").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("--method-arrival"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "never"));
   fs::remove_all(dir);
 }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 
 #include <unistd.h>
@@ -253,6 +254,7 @@ TEST(ContactMetrics, AurocCountsAndLatency) {
 struct TrialPool {
   std::string scenes = scenesDir();
   KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenes));
+  CollisionModel collision = CollisionModel::fromYamlFile(collisionSpheresPath(scenes), chain);
   std::vector<Scenario> scenarios{loadScenario(scenes + "/scenarios/location_cracker_box_center_side.yaml", scenes),
                                   loadScenario(scenes + "/scenarios/location_banana_center_middle.yaml", scenes)};
 };
@@ -264,9 +266,9 @@ TEST(ContactDataset, IsSeededWhateverTheJobsAndLabelledBySimulatedContact) {
   ContactDatasetOptions o;
   o.samples = 900;
   o.seed = 5;
-  const ContactDataset one = makeContactDataset(o, chain, pool);
+  const ContactDataset one = makeContactDataset(o, chain, tp.collision, pool);
   o.jobs = 2;
-  const ContactDataset two = makeContactDataset(o, chain, pool);
+  const ContactDataset two = makeContactDataset(o, chain, tp.collision, pool);
   ASSERT_EQ(one.samples.size(), 900u);
   ASSERT_EQ(two.samples.size(), 900u);
   int positives = 0;
@@ -288,7 +290,7 @@ TEST(ContactDataset, IsSeededWhateverTheJobsAndLabelledBySimulatedContact) {
   for (const ContactTrial& t : one.trials) onset = onset || t.onset > 0;
   EXPECT_TRUE(onset);
   o.seed = 6;
-  EXPECT_NE(makeContactDataset(o, chain, pool).samples[300].window, one.samples[300].window) << "another seed, other trials";
+  EXPECT_NE(makeContactDataset(o, chain, tp.collision, pool).samples[300].window, one.samples[300].window) << "another seed, other trials";
 }
 
 // As the Grasp state's line after an MPC approach: it starts at the standoff tolerance with the arm moving.
@@ -313,9 +315,12 @@ TEST(ContactDataset, AMovingStartBeginsTheLineWithTheArmStillMoving) {
     std::sort(speeds.begin(), speeds.end());
     return speeds;
   };
-  const std::vector<double> rest = speedAtReset(makeContactDataset(o, chain, pool), false);
+  o.moving_start = 0;
+  const std::vector<double> rest = speedAtReset(makeContactDataset(o, chain, tp.collision, pool), false);
   o.moving_start = 1;
-  const ContactDataset with = makeContactDataset(o, chain, pool);
+  o.method_arrival = 0;
+  const ContactDataset with = makeContactDataset(o, chain, tp.collision, pool);
+  for (const ContactTrial& t : with.trials) EXPECT_EQ(t.arrival, "attractor");
   const std::vector<double> moving = speedAtReset(with, true);
   EXPECT_TRUE(speedAtReset(with, false).size() <= 1) << "nearly every trial that ran started moving";
   ASSERT_GE(rest.size(), 3u);
@@ -324,6 +329,58 @@ TEST(ContactDataset, AMovingStartBeginsTheLineWithTheArmStillMoving) {
   std::printf("joint speed at the reset, median: %.3f rad/s from rest, %.3f moving\n", r, m);
   EXPECT_GT(m, 3 * r);
   EXPECT_GT(m, 0.15);
+}
+
+// A method's approach from home: the MPC's and RMPflow's arrivals, each at the tolerance and moving, with
+// the wrist turning faster in the line's first window than after the attractor's aligned run-up.
+TEST(ContactDataset, AMethodArrivalComesFromHomeOnThatMethodsApproach) {
+  const TrialPool tp;
+  ContactDatasetOptions o;
+  o.samples = 300;
+  o.stride = 20;  // more trials for the windows
+  o.seed = 5;
+  o.moving_start = 1;
+  // Per arrival, each moving-start trial's first window ending at or after the reset: joint speed, wrist speed.
+  struct Speeds {
+    std::vector<double> joints, wrist;
+  };
+  auto atReset = [](const ContactDataset& d) {
+    std::map<std::string, Speeds> by;
+    for (const ContactTrial& t : d.trials)
+      for (const ContactSample& s : d.samples)
+        if (s.trial == t.trial && s.time >= 0) {
+          const float* dq = &s.window[4 * kContactSignals];
+          if (t.moving_start) {
+            by[t.arrival].joints.push_back(Eigen::Map<const Eigen::VectorXf>(dq, 7).norm());
+            by[t.arrival].wrist.push_back(std::abs(dq[6]));
+          }
+          break;
+        }
+    return by;
+  };
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  o.method_arrival = 0;
+  const auto attractor = atReset(makeContactDataset(o, tp.chain, tp.collision, tp.scenarios));
+  o.method_arrival = 1;
+  const ContactDataset from_home = makeContactDataset(o, tp.chain, tp.collision, tp.scenarios);
+  for (const ContactTrial& t : from_home.trials) EXPECT_TRUE(t.moving_start) << "one that never came within the tolerance is left out";
+  auto methods = atReset(from_home);
+  ASSERT_EQ(methods.count("attractor"), 0u);
+  ASSERT_GE(methods["mpc"].joints.size(), 2u);
+  ASSERT_GE(methods["rmpflow"].joints.size(), 2u);
+  ASSERT_GE(attractor.at("attractor").joints.size(), 3u);
+  Speeds both = methods["mpc"];
+  both.joints.insert(both.joints.end(), methods["rmpflow"].joints.begin(), methods["rmpflow"].joints.end());
+  both.wrist.insert(both.wrist.end(), methods["rmpflow"].wrist.begin(), methods["rmpflow"].wrist.end());
+  const double a = median(attractor.at("attractor").wrist), m = median(both.wrist);
+  std::printf("at the reset, median: wrist %.3f rad/s after the attractor (%zu), %.3f after a method (mpc %zu, rmpflow %zu); "
+              "joints %.3f\n", a, attractor.at("attractor").wrist.size(), m, methods["mpc"].wrist.size(),
+              methods["rmpflow"].wrist.size(), median(both.joints));
+  EXPECT_GT(median(both.joints), 0.15) << "still moving";
+  EXPECT_GT(m, 2 * a) << "the wrist still turning";
 }
 
 TEST(ShippedContactModel, LoadsWithThePapersWindow) {

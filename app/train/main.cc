@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "app/contact_arrival_options.h"
 #include "app/train/torch_mlp.h"
 #include "app/train/timing.h"
 #include "app/train/torch_tcn.h"
@@ -188,9 +189,11 @@ int trainReachability(const ReachabilityOptions& o) {
 
 
 struct ContactOptions {
+  ContactOptions() { data.samples = 40000; }
   std::string out;
   ContactDatasetOptions data;
-  int validation_samples = 5000, test_samples = 20000;
+  int validation_samples = 10000, test_samples = 40000;
+  std::vector<std::string> variants = {"paper", "small"};
   int stride = 4;  // training and validation windows 40 ms apart: four times the trials; the test set has them all
   std::uint64_t test_seed = 1000;  // `handover contact-eval`'s default: the same held-out set
   TcnTraining training;
@@ -227,13 +230,14 @@ int trainContact(const ContactOptions& o) {
   const std::string scenes = scenesDir();
   const KinematicChain chain = KinematicChain::fromUrdfFile(pandaUrdfPath(scenes));
   const std::vector<Scenario> scenarios = loadSuiteScenarios("perception", scenes);
+  const CollisionModel collision = CollisionModel::fromYamlFile(collisionSpheresPath(scenes), chain);
   auto make = [&](std::uint64_t seed, int samples, int stride, const char* what) {
     ContactDatasetOptions d = o.data;
     d.seed = seed;
     d.stride = stride;
     d.samples = samples;
     const auto t0 = std::chrono::steady_clock::now();
-    ContactDataset data = makeContactDataset(d, chain, scenarios);
+    ContactDataset data = makeContactDataset(d, chain, collision, scenarios);
     int positives = 0;
     for (const ContactSample& s : data.samples) positives += s.label;
     std::fprintf(stderr, "contact: %s set, seed %llu: %zu windows of %zu trials, %.1f%% in contact (%.0f s)\n", what,
@@ -253,7 +257,8 @@ int trainContact(const ContactOptions& o) {
                         {"seed", o.data.seed}, {"validation_seed", o.data.seed + 1}, {"test_seed", o.test_seed},
                         {"window", o.data.window}, {"stride", o.stride}, {"period_s", o.data.period_s}, {"epochs", o.training.epochs},
                         {"batch", o.training.batch}, {"learning_rate", o.training.learning_rate},
-                        {"fire_probability", o.fire_probability}};
+                        {"fire_probability", o.fire_probability}, {"moving_start", o.data.moving_start},
+                        {"method_arrival", o.data.method_arrival}};
   // The paper's widths, and a smaller one (its weights in git are 16x fewer bytes).
   struct Variant {
     std::string name;
@@ -263,7 +268,8 @@ int trainContact(const ContactOptions& o) {
   small.encoder = {64, 128};
   small.temporal_channels = 128;
   small.head = {64};
-  const std::vector<Variant> variants = {{"paper", TcnShape{}}, {"small", small}};
+  std::vector<Variant> variants;
+  for (const std::string& name : o.variants) variants.push_back({name, name == "paper" ? TcnShape{} : small});
   std::vector<double> validation_auroc;
   std::vector<size_t> sizes;
   for (const Variant& v : variants) {
@@ -324,7 +330,9 @@ int trainContact(const ContactOptions& o) {
                    {fs::path(scenes) / "models" / "contact_metrics.json", metrics.dump(2) + "\n"}});
     std::fprintf(stderr, "contact: installed the %s model as %s/models/contact.tcn\n", variants[chosen].name.c_str(), scenes.c_str());
   }
-  std::cout << "contact: " << o.out << "/contact_{paper,small}.tcn, contact_metrics.json, contact_dataset.csv; chosen by validation: "
+  std::string trained;
+  for (const Variant& v : variants) trained += (trained.empty() ? "" : ",") + v.name;
+  std::cout << "contact: " << o.out << "/contact_{" << trained << "}.tcn, contact_metrics.json, contact_dataset.csv; chosen by validation: "
             << variants[chosen].name << "\n";
   return 0;
 }
@@ -358,9 +366,12 @@ int main(int argc, char** argv) {
   contact->add_option("--test-samples", c->test_samples, "held-out test windows")->capture_default_str()->check(CLI::Range(100, 10000000));
   contact->add_option("--test-seed", c->test_seed, "seed of the test set (contact-eval's default)")->capture_default_str();
   contact->add_option("--stride", c->stride, "keep every n-th window of a training or validation trial")->capture_default_str()->check(CLI::Range(1, 100));
+  addContactArrivalOptions(*contact, c->data);
   contact->add_option("--epochs", c->training.epochs, "training epochs")->capture_default_str()->check(CLI::Range(1, 100000));
   contact->add_option("--seed", c->data.seed, "seed of the training set (validation: seed + 1) and of the training")->capture_default_str();
   contact->add_option("--jobs", c->data.jobs, "threads simulating the trials (training runs on one)")->capture_default_str()->check(CLI::Range(1, 256));
+  contact->add_option("--variants", c->variants, "networks to train: paper (the paper's widths), small")
+      ->capture_default_str()->check(CLI::IsMember({"paper", "small"}));
   contact->add_flag("--install", c->install, "copy the model chosen by validation to scenes/models/contact.tcn");
   try {
     app.parse(argc, argv);

@@ -6,10 +6,12 @@
 #include <sstream>
 #include <thread>
 
-#include "controller/motion/reactive_policy.h"
-#include "controller/robot/panda_constants.h"
 #include "controller/kinematics/inverse_kinematics.h"
+#include "controller/pipeline/hand_obstacle_model.h"
+#include "controller/pipeline/motion_stack.h"
+#include "controller/robot/panda_constants.h"
 #include "sim/mujoco/handover_world.h"
+#include "sim/mujoco/scene_obstacles.h"
 #include "sim/mujoco/sim_robot.h"
 #include "sim/oracle/antipodal_grasps.h"
 #include "sim/oracle/open_gripper_clearance.h"
@@ -63,7 +65,8 @@ bool drawStart(const Scenario& s, const KinematicChain& chain, double standoff_m
   return false;
 }
 
-TrialOutput runTrial(int index, const ContactDatasetOptions& o, const KinematicChain& chain, const std::vector<Scenario>& pool) {
+TrialOutput runTrial(int index, const ContactDatasetOptions& o, const KinematicChain& chain, const CollisionModel& collision,
+                     const std::vector<Scenario>& pool) {
   std::mt19937_64 rng(mix(o.seed * 1000003ull + static_cast<std::uint64_t>(index)));
   std::uniform_real_distribution<double> u(0, 1);
   auto range = [&](double a, double b) { return a + (b - a) * u(rng); };
@@ -94,21 +97,36 @@ TrialOutput runTrial(int index, const ContactDatasetOptions& o, const KinematicC
   Start start;
   if (!drawStart(s, chain, standoff_m, run_up_m, rng, start)) return out;
   out.ran = true;
+  const double lead_s = range(0.3, 1.2);  // the move starts this long before the human is in place
+  t.moving_start = o.moving_start > 0 && u(rng) < o.moving_start;
+  Motion arrival = Motion::attractor;
+  if (t.moving_start && o.method_arrival > 0 && u(rng) < o.method_arrival) arrival = u(rng) < 0.5 ? Motion::mpc : Motion::rmpflow;
+  t.arrival = motionName(arrival);
+  const bool from_home = arrival != Motion::attractor;
+  const Vec7 q_start = from_home ? pandaHome() : start.q_start;
 
   auto handover = HandoverWorld::create(s);
   World& world = handover->world();
   SimRobotConfig robot_config;
-  robot_config.q_initial = start.q_start;
+  robot_config.q_initial = q_start;
   SimRobot robot(world, chain, robot_config);
   robot.configure();
   robot.activate();
   const double dt = robot.period();
-  ReactiveConfig reactive;
-  reactive.line_speed = t.line_speed;
-  ReactivePolicy policy(chain, reactive, start.q_start, dt);
+  // The line and the holds are the attractor's (every method's); the approach is the drawn arrival's.
+  PipelineConfig motion_config = o.motion;
+  motion_config.reactive.line_speed = t.line_speed;
+  MotionStack motion = makeMotionStack(motion_config, arrival, chain, collision, q_start, dt, rng());
+  MotionPolicy& policy = *motion.policy;
+  MotionObstacles obstacles;  // a method's approach keeps off the hand and the table; the attractor's none
+  std::optional<OracleHandTracker> tracker;
+  if (from_home) {
+    obstacles.table = boxObstacleFromGeom(world, "table_top");
+    obstacles.camera = SceneConfig{}.camera.position;
+    tracker.emplace(*handover, 0.0, rng());
+  }
   ForceThresholdContact threshold(o.threshold);
   ContactWindow window(o.window, o.period_s);
-  const MotionObstacles none;
   const HandoverMonitor& monitor = handover->monitor();
   RobotState state;
   robot.read(state);
@@ -123,43 +141,49 @@ TrialOutput runTrial(int index, const ContactDatasetOptions& o, const KinematicC
     if (across.norm() > 1e-6) line_end.translation() += lateral_m * across.normalized();
   }
   const double line_m = (line_end.translation() - start.standoff.translation()).norm();
-  const double line_cap_s = line_m / t.line_speed + 0.6;
+  const double line_cap_s = line_m / t.line_speed + 0.6;  // the back-out's; the line in's is set where it starts
   const double arrive = handover->human().motion().handoverPoseTime();
-  double move_from = std::max(0.0, arrive - range(0.3, 1.2));
-  t.moving_start = o.moving_start > 0 && u(rng) < o.moving_start;
-  if (t.moving_start) move_from = arrive;
-  // The Grasp state's standoff tolerance (task: 3 cm, 20 degrees).
+  const double move_from = t.moving_start ? arrive : std::max(0.0, arrive - lead_s);
+  // The Grasp state's standoff tolerance (the task's).
+  const TaskConfig& task = o.motion.task;
   auto atStandoffTolerance = [&](const RobotState& st) {
     const double angle = Eigen::AngleAxisd(st.O_T_EE.linear().transpose() * start.standoff.linear()).angle();
-    return (st.O_T_EE.translation() - start.standoff.translation()).norm() < 0.03 && angle < 20.0 * M_PI / 180.0;
+    return (st.O_T_EE.translation() - start.standoff.translation()).norm() < task.standoff_position &&
+           angle < task.standoff_angle_deg * M_PI / 180.0;
   };
 
   enum class Phase { kHome, kMove, kWait, kLine, kHold, kBackOut, kDone } phase = Phase::kHome;
-  double phase_start = 0, reset_time = -1, pull_at = -1, last_touch = -1e9;
+  double phase_start = 0, reset_time = -1, pull_at = -1, last_touch = -1e9, next_track = 0;
   long windows_seen = 0;
+  double line_in_cap_s = 0;
   auto enter = [&](Phase p, double now) {
     phase = p;
     phase_start = now;
+    // The line in may start a few cm short of the standoff (a moving start): its time for its length.
+    if (p == Phase::kLine) line_in_cap_s = (state.O_T_EE.translation() - line_end.translation()).norm() / t.line_speed + 0.6;
   };
   MotionRequest request;
-  request.avoid_hand = false;
   const double trial_cap = 30.0;
   while (phase != Phase::kDone && world.time() < trial_cap) {
     robot.read(state);
     const double now = state.time;
+    request.avoid_hand = from_home;  // as the task's: not on its straight lines
     switch (phase) {
       case Phase::kHome:
         request.kind = MotionRequest::Kind::kHold;
         if (now >= move_from) enter(Phase::kMove, now);
         break;
       case Phase::kMove:
-        // The attractor the Approach's baseline uses: accelerating, in free space.
+        // The drawn arrival: the attractor the Approach's baseline uses (accelerating, in free space), or a
+        // method's approach from home around the hand and the table.
         request.kind = MotionRequest::Kind::kPoseGoals;
         request.tcp_goals = {start.standoff};
         {
           const bool moving = t.moving_start && atStandoffTolerance(state);
           const bool settled = ((state.O_T_EE.translation() - start.standoff.translation()).norm() < 0.005 && now >= arrive) ||
-                               now - phase_start > 3.0;
+                               now - phase_start > (from_home ? 8.0 : 3.0);
+          // A method's approach that never came within the tolerance is not the arrival asked for.
+          if (settled && !moving && from_home) return TrialOutput{};
           if (moving || settled) {
             t.moving_start = moving;  // one that never came within the tolerance started from rest after all
             reset_time = now;
@@ -178,8 +202,9 @@ TrialOutput runTrial(int index, const ContactDatasetOptions& o, const KinematicC
         break;
       case Phase::kLine:
         request.kind = MotionRequest::Kind::kLine;
+        request.avoid_hand = false;
         request.tcp_goals = {line_end};
-        if ((state.O_T_EE.translation() - line_end.translation()).norm() < 0.003 || now - phase_start > line_cap_s) enter(Phase::kHold, now);
+        if ((state.O_T_EE.translation() - line_end.translation()).norm() < 0.003 || now - phase_start > line_in_cap_s) enter(Phase::kHold, now);
         break;
       case Phase::kHold:
         request.kind = MotionRequest::Kind::kHold;
@@ -187,11 +212,16 @@ TrialOutput runTrial(int index, const ContactDatasetOptions& o, const KinematicC
         break;
       case Phase::kBackOut:
         request.kind = MotionRequest::Kind::kLine;
+        request.avoid_hand = false;
         request.tcp_goals = {start.standoff};
         if ((state.O_T_EE.translation() - start.standoff.translation()).norm() < 0.003 || now - phase_start > line_cap_s)
           enter(Phase::kDone, now);
         break;
       case Phase::kDone: break;
+    }
+    if (tracker && now >= next_track) {  // body tracking's rate
+      obstacles.hand = handObstacle(tracker->observe(now), o.motion.hand);
+      next_track = now + 1.0 / 15;
     }
     if (pull_at >= 0 && now >= pull_at) {
       handover->human().motion().startRetreat(now);
@@ -219,7 +249,7 @@ TrialOutput runTrial(int index, const ContactDatasetOptions& o, const KinematicC
       sample.time = now;  // made relative to the reset below
       out.samples.push_back(std::move(sample));
     }
-    robot.write(policy.update(state, request, none));
+    robot.write(policy.update(state, request, obstacles));
     world.step();
   }
   for (ContactSample& sample : out.samples) sample.time -= reset_time;
@@ -228,7 +258,8 @@ TrialOutput runTrial(int index, const ContactDatasetOptions& o, const KinematicC
 
 }  // namespace
 
-ContactDataset makeContactDataset(const ContactDatasetOptions& o, const KinematicChain& chain, const std::vector<Scenario>& pool) {
+ContactDataset makeContactDataset(const ContactDatasetOptions& o, const KinematicChain& chain, const CollisionModel& collision,
+                                  const std::vector<Scenario>& pool) {
   ContactDataset data;
   if (pool.empty()) return data;
   const int jobs = std::max(1, o.jobs);
@@ -238,7 +269,7 @@ ContactDataset makeContactDataset(const ContactDatasetOptions& o, const Kinemati
   while (count < static_cast<size_t>(o.samples)) {
     std::vector<TrialOutput> batch(jobs);
     std::vector<std::thread> threads;
-    for (int j = 0; j < jobs; ++j) threads.emplace_back([&, j] { batch[j] = runTrial(next + j, o, chain, pool); });
+    for (int j = 0; j < jobs; ++j) threads.emplace_back([&, j] { batch[j] = runTrial(next + j, o, chain, collision, pool); });
     for (std::thread& th : threads) th.join();
     next += jobs;
     for (TrialOutput& r : batch) {

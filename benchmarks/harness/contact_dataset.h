@@ -1,8 +1,8 @@
 #pragma once
 // The learned contact detector's data, made in simulation: trials of the gripper near and on held
-// objects, each seeded. The Panda comes in (the attractor, accelerating) along the approach axis to a
-// standoff behind one of the object's grasps (the detector's reset, as when the Grasp state starts), may
-// wait, then runs the Grasp state's straight line (the reactive policy's, at a drawn speed) toward a drawn
+// objects, each seeded. The Panda comes to a standoff behind one of the object's grasps (the detector's
+// reset, as when the Grasp state starts): the attractor along the approach axis, or a method's approach
+// from home; it may arrive still moving or wait at rest, then runs the Grasp state's straight line (the reactive policy's, at a drawn speed) toward a drawn
 // depth: short of the object, onto it or past the grasp pose, sometimes off centre; it holds, and
 // sometimes backs out. The scripted human may push the object into the gripper at the first touch, pull
 // it back (the hand retreats holding it), and trembles more or less; the gripper stays open (the
@@ -15,7 +15,9 @@
 #include <vector>
 
 #include "controller/kinematics/kinematic_chain.h"
+#include "controller/collision/collision_model.h"
 #include "controller/learned/contact_window.h"
+#include "controller/pipeline/pipeline_config.h"
 #include "controller/task/contact_detector.h"
 #include "sim/scenario/scenario.h"
 
@@ -41,6 +43,8 @@ struct ContactTrial {
   // The line began at the Grasp state's standoff tolerance, the arm still moving (drawn so, and the arm came
   // within the tolerance in 3 s; else it started from rest and this is false).
   bool moving_start = false;
+  // What drove the arm to the standoff: attractor (from behind it), or a method's approach from home (mpc, rmpflow).
+  std::string arrival = "attractor";
 };
 
 struct ContactDataset {
@@ -55,18 +59,25 @@ struct ContactDatasetOptions {
   double period_s = 0.01;     // between a window's samples
   int stride = 1;             // keep every stride-th window of a trial (more trials for the same count)
   ForceThresholdConfig threshold;  // the detector compared against
-  // Trials whose line starts as the Grasp state's does after an MPC approach: the move begins when the
-  // hand is in place and the line the moment the TCP is within 3 cm and 20 degrees of the standoff, the
-  // arm still moving, no wait (the others start it from rest). Drawn after every other choice of a
-  // trial, so at 0 the set is the one made without it.
-  double moving_start = 0;
+  // Trials whose line starts as the Grasp state's does after an approach: the move begins when the hand
+  // is in place and the line the moment the TCP is within the task's standoff tolerance (motion.task),
+  // the arm still moving, no wait (the others start it from rest, after an optional wait).
+  double moving_start = 0.5;
+  // Of the moving-start trials, the fraction whose arm comes from the Panda's home as in an episode,
+  // driven by a method's own approach (the MPC's or RMPflow's, half each) around the tracked hand and
+  // the table: the MPC reaches the tolerance still turning its wrist (joint 7 at 0.2-0.4 rad/s in the
+  // line's first 40 ms, measured), which the attractor, aligned from behind the standoff, never does.
+  // Both are drawn after every other choice of a trial: at 0 the trials are those made without them.
+  double method_arrival = 0.6;
+  PipelineConfig motion;  // the methods' motion parameters and the task's standoff tolerance
   int jobs = 1;
 };
 
 // Deterministic for the options, whatever the number of jobs. `scenarios`: the pool the trials draw from
-// (their rotations are left out: the trial chooses its grasp before the robot moves).
+// (their rotations are left out: the trial chooses its grasp before the robot moves). `collision`: the
+// arm's spheres, for the methods' approaches.
 ContactDataset makeContactDataset(const ContactDatasetOptions& options, const KinematicChain& chain,
-                                  const std::vector<Scenario>& scenarios);
+                                  const CollisionModel& collision, const std::vector<Scenario>& scenarios);
 
 // CSV: trial,time,label,threshold,armed, then s0_dq1..s0_fz.. per step and signal.
 std::string contactDatasetCsv(const ContactDataset& data);

@@ -102,12 +102,12 @@ std::string contactTrialsCsv(const ContactDataset& data, const std::vector<doubl
   const std::map<int, double> learned = learnedFirings(data, p, fire);
   std::ostringstream out;
   out.precision(6);
-  out << "trial,scenario,onset_s,contact_at_reset,learned_fired_s,threshold_fired_s,line_speed,depth,push,pull,back_out,off_centre,moving_start\n";
+  out << "trial,scenario,onset_s,contact_at_reset,learned_fired_s,threshold_fired_s,line_speed,depth,push,pull,back_out,off_centre,moving_start,arrival\n";
   for (const ContactTrial& t : data.trials) {
     const auto it = learned.find(t.trial);
     out << t.trial << "," << t.scenario << "," << t.onset << "," << t.contact_at_reset << "," << (it == learned.end() ? -1.0 : it->second)
         << "," << t.threshold_fired << "," << t.line_speed << "," << t.depth << "," << t.push << "," << t.pull << "," << t.back_out
-        << "," << t.off_centre << "," << t.moving_start << "\n";
+        << "," << t.off_centre << "," << t.moving_start << "," << t.arrival << "\n";
   }
   return out.str();
 }

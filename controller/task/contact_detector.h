@@ -29,7 +29,7 @@ inline void fields(ConfigFields& f, ForceThresholdConfig& c) {
 
 // The `contact` section: which detector the Grasp state closes on, and each one's parameters.
 struct ContactConfig {
-  std::string detector = "threshold";  // or learned (scenes/models/contact.tcn, `handover train contact`)
+  std::string detector = "threshold";  // or learned (the paper's net: scenes/models/contact.tcn, `handover train contact`)
   ForceThresholdConfig threshold;
   double probability = 0.5;            // learned: fires at this contact probability
 };
