@@ -1,7 +1,8 @@
 // The MPC's branch guide: goals IK reaches from the arm's configuration are left to the MPC; from the
 // configuration location_pepper_bottle_center_cap's MPC stalled in (joints 4 and 6 at their limits, 57
 // degrees off), it heads for a clear configuration at a goal and hands back on arrival; a goal out of
-// reach is reported once per check.
+// reach is reported once per check; pose goals the arm stops getting closer to, though IK reaches them,
+// send it to a clear configuration at a goal.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -106,6 +107,51 @@ TEST_F(Guide, InItsOwnThreadItFindsTheSameDetourWithoutBlockingUpdate) {
   ASSERT_TRUE(detour);
   EXPECT_EQ(*detour, *expected);
   EXPECT_EQ(guide.detours(), 1);
+}
+
+// The arm held where it is, its error to a goal IK reaches from there unchanged: after stall_s the guide
+// heads for a configuration at the goal; an arm that gets closer, or that is within the tolerance, is left alone.
+TEST_F(Guide, PoseGoalsTheArmStopsGettingCloserToSendItToAConfigurationAtAGoal) {
+  BranchGuideConfig config;
+  Vec7 q_goal = pandaHome();
+  q_goal[0] += 0.4;
+  q_goal[3] += 0.3;
+  const std::vector<Pose> goals{chain_.tipPose(q_goal)};
+  BranchGuide held(chain_, collision_, config, 0.15, 0.05);
+  std::optional<Vec7> detour;
+  double detour_at = -1;
+  for (double t = 0; t < 3 && !detour; t += 0.01) {
+    detour = held.update(t, pandaHome(), goals, obstacles_);
+    if (detour) detour_at = t;
+  }
+  ASSERT_TRUE(detour);
+  EXPECT_NEAR(detour_at, config.stall_s, 0.02);
+  EXPECT_EQ(held.stalls(), 1);
+  EXPECT_EQ(held.detours(), 1);
+  const Pose T = chain_.tipPose(*detour);
+  EXPECT_LE((T.translation() - goals[0].translation()).norm(), config.position_tolerance + 1e-9);
+  EXPECT_LE(Eigen::AngleAxisd(T.linear().transpose() * goals[0].linear()).angle(), config.angle_tolerance_deg * M_PI / 180 + 1e-9);
+
+  BranchGuide moving(chain_, collision_, config, 0.15, 0.05);
+  for (double t = 0; t < 6; t += 0.01) {
+    const double s = std::min(1.0, t / 5);
+    EXPECT_FALSE(moving.update(t, pandaHome() + s * (q_goal - pandaHome()), goals, obstacles_)) << t;
+  }
+  EXPECT_EQ(moving.stalls(), 0);
+
+  // The goal moving away from the held arm (a turning object): the watch starts over, no stall.
+  BranchGuide receding(chain_, collision_, config, 0.15, 0.05);
+  for (double t = 0; t < 4; t += 0.01) {
+    const Vec7 q_at = pandaHome() + (0.3 + 0.25 * t) * (q_goal - pandaHome());
+    EXPECT_FALSE(receding.update(t, pandaHome(), {chain_.tipPose(q_at)}, obstacles_)) << t;
+  }
+  EXPECT_EQ(receding.stalls(), 0);
+
+  Vec7 close = q_goal;
+  close[6] += 0.1;  // 5.7 degrees off
+  BranchGuide arrived(chain_, collision_, config, 0.15, 0.05);
+  for (double t = 0; t < 5; t += 0.01) EXPECT_FALSE(arrived.update(t, close, goals, obstacles_));
+  EXPECT_EQ(arrived.stalls(), 0);
 }
 
 TEST_F(Guide, AGoalOutOfReachIsReportedOncePerCheck) {

@@ -3,7 +3,8 @@
 // reachable only in another branch of the arm's configurations), and two scenarios of our own with the
 // cracker box held low by its top and turned 45 degrees. With the branch guide off, one of them stalls again.
 // rotation_banana stalled with its wrist turned 60-75 degrees off while the settling term hinged on the
-// goal's position alone (goal_velocity_cost.h).
+// goal's position alone (goal_velocity_cost.h). location_pepper_bottle_right_cap held 1-2 cm from the
+// standoff and 70-78 degrees off it while IK reached the goal only 2 rad away (branch_guide.h's stall rule).
 #include <gtest/gtest.h>
 
 #include "benchmarks/harness/episode_json.h"
@@ -25,10 +26,8 @@ struct Case {
   const char* yaml;       // a scenario file's text, or empty for the shipped one of that name
   const char* method;
   double approach_s;      // measured on an AMD Zen 5 (another CPU's SIMD width may change the sampling)
+  double limit_s = 10.0;  // it converges within this of the hand's arrival (the stalls ran into the 25 s timeout)
 };
-
-// Each converges within this of the hand's arrival (the stalls ran into the 25 s timeout).
-constexpr double kApproachLimit = 10.0;
 
 class Converges : public ::testing::TestWithParam<Case> {};
 
@@ -39,7 +38,7 @@ TEST_P(Converges, WithinTheStatedApproachTime) {
   const EpisodeResult r = runEpisode(s, c.method, 1, oracle());
   EXPECT_TRUE(r.success) << summaryLine(r) << "\n" << r.task_log;
   EXPECT_EQ(r.grasp_attempts, 1) << r.task_log;
-  EXPECT_LE(r.approach_time_s, kApproachLimit) << summaryLine(r) << " (measured: " << c.approach_s << " s)";
+  EXPECT_LE(r.approach_time_s, c.limit_s) << summaryLine(r) << " (measured: " << c.approach_s << " s)";
   std::printf("%s\n", summaryLine(r).c_str());
 }
 
@@ -53,7 +52,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"location_pepper_bottle_center_cap", "", "mpc-goalset", 5.40},
                       Case{"top_centre_turned_45", kTopCentre45, "mpc", 6.87},  // 14.11 s without the guide
                       Case{"top_left_turned_45", kTopLeft45, "mpc", 7.51},
-                      Case{"rotation_banana", "", "mpc", 4.73}),  // timed out with the settling hinge on position alone
+                      Case{"rotation_banana", "", "mpc", 4.73},
+                      // the guide's stall rule waits stall_s (2 s) before its detour
+                      Case{"location_pepper_bottle_right_cap", "", "mpc", 10.24, 12.0}),  // timed out with the settling hinge on position alone
     [](const ::testing::TestParamInfo<Case>& i) {
       std::string n = std::string(i.param.name) + "_" + i.param.method;
       for (char& ch : n)
@@ -71,13 +72,25 @@ TEST(Converges, WithoutTheBranchGuideTheTurnedTopGraspStalls) {
 }
 
 // The settling term hinged on the goal's position alone held the TCP 2-4 cm from the standoff with 60-75
-// degrees of wrist still to turn until the stall watch gave the grasp up.
+// degrees of wrist still to turn until the stall watch gave the grasp up (with the guide's stall rule
+// off: the rule, on, sends the arm to a configuration at the goal after 2 s and the banana is taken).
 TEST(Converges, WithTheSettlingHingeOnPositionAloneTheTurnedBananaStalls) {
   EpisodeConfig c = oracle();
   c.pipeline.costs.goal_velocity.params.angle_radius_deg = 180;
+  c.pipeline.branch_guide.stall_s = 60;  // the guide's stall rule, which rescues it too, off
   const EpisodeResult r = runEpisode(loadScenario(kScenes + "/scenarios/rotation_banana.yaml", kScenes), "mpc", 1, c);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.failure, "timeout");
+}
+
+// Without the guide's stall rule the arm holds 70-78 degrees off the right cap's standoff until the timeout.
+TEST(Converges, WithoutTheStallRuleTheRightCapStalls) {
+  EpisodeConfig c = oracle();
+  c.pipeline.branch_guide.stall_s = 60;
+  const EpisodeResult r = runEpisode(loadScenario(kScenes + "/scenarios/location_pepper_bottle_right_cap.yaml", kScenes), "mpc", 1, c);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.failure, "timeout");
+  EXPECT_EQ(r.grasp_attempts, 0);
 }
 
 }  // namespace

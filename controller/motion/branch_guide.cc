@@ -29,15 +29,18 @@ void fields(ConfigFields& f, BranchGuideConfig& c) {
   f.field("random_seeds", c.random_seeds, 0, 10000);
   f.field("position_tolerance", c.position_tolerance, 1e-6, 0.1);
   f.field("angle_tolerance_deg", c.angle_tolerance_deg, 1e-3, 30);
+  f.field("stall_s", c.stall_s, 0.1, 60);
+  f.field("stall_progress", c.stall_progress, 0, 1);
 }
 
 BranchGuide::BranchGuide(const KinematicChain& chain, const CollisionModel& collision, const BranchGuideConfig& config,
                          double line_in_m, double occlusion_radius)
-    : config_(config), feasibility_(chain, collision, searchConfig(config)), line_in_m_(line_in_m),
+    : config_(config), chain_(chain), feasibility_(chain, collision, searchConfig(config)), line_in_m_(line_in_m),
       occlusion_radius_(occlusion_radius) {}
 
 void BranchGuide::reset() {
   target_.reset();
+  reference_error_ = 0;
   checked_at_ = -1e9;
   if (async_) {  // a check in flight was for the motion before: its outcome is dropped when it comes
     const int state = async_->state.load(std::memory_order_acquire);
@@ -54,6 +57,7 @@ std::optional<Vec7> BranchGuide::update(double t, const Vec7& q, const std::vect
     const double left = (q - *target_).cwiseAbs().maxCoeff();
     if (left < config_.arrive_rad) {
       target_.reset();
+      reference_error_ = 0;
     } else if (left < best_left_ - config_.progress_rad) {
       best_left_ = left;
       progress_at_ = t;
@@ -65,6 +69,7 @@ std::optional<Vec7> BranchGuide::update(double t, const Vec7& q, const std::vect
       return std::nullopt;
     }
   }
+  const bool stall = !target_ && stalled(t, q, goals);
   if (async_) {  // the real robot's loop: the check runs in the guide's thread, its outcome applied when ready
     if (async_->state.load(std::memory_order_acquire) == kCheckDone) {
       if (!discard_) apply(async_->decision, t, q);
@@ -72,8 +77,10 @@ std::optional<Vec7> BranchGuide::update(double t, const Vec7& q, const std::vect
       async_->state.store(kCheckIdle, std::memory_order_release);
       return target_;
     }
-    if (t - checked_at_ < config_.check_period_s || async_->state.load(std::memory_order_acquire) != kCheckIdle) return target_;
+    if ((!stall && t - checked_at_ < config_.check_period_s) || async_->state.load(std::memory_order_acquire) != kCheckIdle)
+      return target_;
     checked_at_ = t;
+    async_->stalled = stall;
     async_->q = q;
     async_->goals.assign(goals.begin(), goals.end());  // within the reserved room
     async_->obstacles = obstacles;
@@ -81,10 +88,31 @@ std::optional<Vec7> BranchGuide::update(double t, const Vec7& q, const std::vect
     async_->state.store(kCheckRequested, std::memory_order_release);
     return target_;
   }
-  if (t - checked_at_ < config_.check_period_s) return target_;
+  if (!stall && t - checked_at_ < config_.check_period_s) return target_;
   checked_at_ = t;
-  apply(decide(q, goals, obstacles, target_), t, q);
+  apply(decide(q, goals, obstacles, target_, stall), t, q);
   return target_;
+}
+
+bool BranchGuide::stalled(double t, const Vec7& q, const std::vector<Pose>& goals) {
+  const Pose T = chain_.tipPose(q);
+  double error = std::numeric_limits<double>::infinity();
+  for (const Pose& g : goals) {
+    const double d = (T.translation() - g.translation()).norm() / config_.position_tolerance;
+    const double a = Eigen::AngleAxisd(T.linear().transpose() * g.linear()).angle() * 180 / M_PI / config_.angle_tolerance_deg;
+    error = std::min(error, std::max(d, a));
+  }
+  // Progress, or the goals moved away (a turning object, a moving hand): the watch starts over from here.
+  const double p = config_.stall_progress;
+  if (error <= 1 || reference_error_ == 0 || error < (1 - p) * reference_error_ || error > (1 + p) * reference_error_) {
+    reference_error_ = error <= 1 ? 0 : error;
+    reference_at_ = t;
+    return false;
+  }
+  if (t - reference_at_ < config_.stall_s) return false;
+  ++stalls_;
+  reference_error_ = 0;
+  return true;
 }
 
 void BranchGuide::apply(const Decision& d, double t, const Vec7& q) {
@@ -102,7 +130,7 @@ void BranchGuide::apply(const Decision& d, double t, const Vec7& q) {
 }
 
 BranchGuide::Decision BranchGuide::decide(const Vec7& q, const std::vector<Pose>& goals, const MotionObstacles& obstacles,
-                                          const std::optional<Vec7>& target) const {
+                                          const std::optional<Vec7>& target, bool stalled) const {
   const EnvironmentDistance table = [&](const Eigen::Vector3d& p) {
     return obstacles.table ? signedDistance(*obstacles.table, p) : std::numeric_limits<double>::infinity();
   };
@@ -129,9 +157,10 @@ BranchGuide::Decision BranchGuide::decide(const Vec7& q, const std::vector<Pose>
   Decision d;
   d.had_target = target.has_value();
   // Heading somewhere: keep going while that configuration still reaches a goal (the goals move with
-  // the hand; IK from it follows them).
+  // the hand; IK from it follows them). Stalled: IK's way from here is not one the MPC takes.
   const Vec7 from = target ? *target : q;
   for (const Pose& goal : goals) {
+    if (stalled) break;
     const GraspReach r = feasibility_.check(grasp(goal), line_in_m_, environment, table, from, false);
     if (r.feasible) {
       d.reachable = true;
@@ -159,7 +188,7 @@ void BranchGuide::runAsync() {
       std::this_thread::sleep_for(std::chrono::microseconds(500));
       continue;
     }
-    async_->decision = decide(async_->q, async_->goals, async_->obstacles, async_->from);
+    async_->decision = decide(async_->q, async_->goals, async_->obstacles, async_->from, async_->stalled);
     async_->state.store(kCheckDone, std::memory_order_release);
   }
 }

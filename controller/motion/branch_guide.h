@@ -10,6 +10,11 @@
 // until within `arrive_rad` of it on every joint; then the pose goals again. Configurations clear of the
 // hand (HandObstacle) and out of the camera's view of the hand (the occlusion capsule) are preferred. No configuration, or a detour that
 // stops getting closer, makes the goals unreachable: the task gives them up.
+// IK from the arm's configuration may reach a goal only by wandering radians away, where the MPC's
+// descent does not follow (measured, location_pepper_bottle_right_cap seed 1: 1-2 cm from the standoff and
+// 70-78 degrees off it for 20 s, IK's solution 2 rad away on joint 1): when the TCP's error to the
+// nearest goal has stayed within `stall_progress` of itself for `stall_s` (neither fallen, nor risen as when
+// the goals move away), the guide heads for the nearest clear solution as when none is reachable.
 #include <atomic>
 #include <memory>
 #include <optional>
@@ -33,6 +38,10 @@ struct BranchGuideConfig {
   // A configuration this close to a goal reaches it: the task takes a standoff within 3 cm and 20 degrees.
   double position_tolerance = 0.02;  // m
   double angle_tolerance_deg = 10;
+  // The pose goals stall: the TCP's error to the nearest goal, max(distance / position_tolerance, angle /
+  // angle_tolerance_deg), above 1 and within (1 -+ stall_progress) of where it was stall_s ago.
+  double stall_s = 2.0;
+  double stall_progress = 0.1;
 };
 void fields(ConfigFields& f, BranchGuideConfig& c);
 
@@ -53,6 +62,7 @@ class BranchGuide {
   // Each control period (time t): the configuration to head for, or nullopt to follow the pose goals.
   std::optional<Vec7> update(double t, const Vec7& q, const std::vector<Pose>& goals, const MotionObstacles& obstacles);
   int detours() const { return detours_; }  // how often a configuration was chosen
+  int stalls() const { return stalls_; }    // how often the pose goals stalled (each then a detour, or unreachable)
   // The last update found no clear configuration at any goal, or a blocked detour (true for that update).
   bool unreachable() const { return unreachable_; }
 
@@ -65,7 +75,9 @@ class BranchGuide {
     std::optional<Vec7> best;
   };
   Decision decide(const Vec7& q, const std::vector<Pose>& goals, const MotionObstacles& obstacles,
-                  const std::optional<Vec7>& target) const;
+                  const std::optional<Vec7>& target, bool stalled) const;
+  // The pose goals' progress: true when they stalled (then the tracking starts over).
+  bool stalled(double t, const Vec7& q, const std::vector<Pose>& goals);
   void apply(const Decision& d, double t, const Vec7& q);
   enum : int { kCheckIdle, kCheckRequested, kCheckDone };
   // The check's request and outcome, owned by the loop in kCheckIdle and kCheckDone, by the guide's
@@ -77,18 +89,21 @@ class BranchGuide {
     std::vector<Pose> goals;
     MotionObstacles obstacles;
     std::optional<Vec7> from;
+    bool stalled = false;
     Decision decision;
     std::thread thread;
   };
   void runAsync();
 
   BranchGuideConfig config_;
+  const KinematicChain& chain_;
   GraspFeasibility feasibility_;
   double line_in_m_, occlusion_radius_;
   std::optional<Vec7> target_;
   double checked_at_ = -1e9;
   double best_left_ = 0, progress_at_ = 0;  // the detour's progress
-  int detours_ = 0;
+  int detours_ = 0, stalls_ = 0;
+  double reference_error_ = 0, reference_at_ = 0;  // the stall watch's error and its time (0: not watching)
   bool unreachable_ = false;
   std::unique_ptr<Async> async_;
   bool discard_ = false;  // loop thread: the check in flight was asked before reset()

@@ -157,6 +157,8 @@ branch_guide:
   random_seeds: 48                 # IK starts spread over the joint ranges
   position_tolerance: 0.02         # m and degrees from a goal that count as reaching it (the task takes a
   angle_tolerance_deg: 10          # standoff within 3 cm and 20 degrees)
+  stall_s: 2                       # s: the TCP's error to the nearest goal (in those tolerances) not down by
+  stall_progress: 0.1              # this fraction of itself: head for the nearest clear IK solution
 
 # The task state machine (Wait, Approach, Grasp, Drop).
 task:
