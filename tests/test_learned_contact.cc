@@ -293,6 +293,34 @@ TEST(ContactDataset, IsSeededWhateverTheJobsAndLabelledBySimulatedContact) {
   EXPECT_NE(makeContactDataset(o, chain, tp.collision, pool).samples[300].window, one.samples[300].window) << "another seed, other trials";
 }
 
+// With a stride, the line's first windows (spans starting within line_start_s of the reset) are all kept:
+// the start's transient comes once per trial, and there the detector must stay quiet.
+TEST(ContactDataset, KeepsEveryWindowOfTheLinesStartWhateverTheStride) {
+  const TrialPool tp;
+  ContactDatasetOptions o;
+  o.samples = 150;
+  o.seed = 5;
+  o.stride = 20;
+  o.line_start_s = 0.1;
+  auto startWindows = [](const ContactDataset& d) {  // per trial that ran past them
+    std::map<int, int> n;
+    std::map<int, bool> past;
+    for (const ContactSample& s : d.samples) {
+      const double span_start = s.time - 4 * 0.01;  // the window of 5 samples 10 ms apart
+      if (s.armed && span_start >= -1e-9 && span_start < 0.1 - 1e-9) ++n[s.trial];
+      if (span_start >= 0.1) past[s.trial] = true;
+    }
+    std::vector<int> counts;
+    for (const auto& [trial, ran] : past) counts.push_back(n[trial]);
+    return counts;
+  };
+  const std::vector<int> kept = startWindows(makeContactDataset(o, tp.chain, tp.collision, tp.scenarios));
+  ASSERT_GE(kept.size(), 3u);
+  for (int k : kept) EXPECT_EQ(k, 10);  // 0.1 s of 10 ms steps
+  o.line_start_s = 0;
+  for (int k : startWindows(makeContactDataset(o, tp.chain, tp.collision, tp.scenarios))) EXPECT_LE(k, 1);
+}
+
 // As the Grasp state's line after an MPC approach: it starts at the standoff tolerance with the arm moving.
 TEST(ContactDataset, AMovingStartBeginsTheLineWithTheArmStillMoving) {
   const TrialPool tp;

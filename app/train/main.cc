@@ -255,7 +255,7 @@ int trainContact(const ContactOptions& o) {
   nlohmann::json metrics;
   metrics["options"] = {{"samples", o.data.samples}, {"validation_samples", o.validation_samples}, {"test_samples", o.test_samples},
                         {"seed", o.data.seed}, {"validation_seed", o.data.seed + 1}, {"test_seed", o.test_seed},
-                        {"window", o.data.window}, {"stride", o.stride}, {"period_s", o.data.period_s}, {"epochs", o.training.epochs},
+                        {"window", o.data.window}, {"stride", o.stride}, {"line_start_s", o.data.line_start_s}, {"period_s", o.data.period_s}, {"epochs", o.training.epochs},
                         {"batch", o.training.batch}, {"learning_rate", o.training.learning_rate},
                         {"fire_probability", o.fire_probability}, {"moving_start", o.data.moving_start},
                         {"method_arrival", o.data.method_arrival}};
@@ -366,6 +366,8 @@ int main(int argc, char** argv) {
   contact->add_option("--test-samples", c->test_samples, "held-out test windows")->capture_default_str()->check(CLI::Range(100, 10000000));
   contact->add_option("--test-seed", c->test_seed, "seed of the test set (contact-eval's default)")->capture_default_str();
   contact->add_option("--stride", c->stride, "keep every n-th window of a training or validation trial")->capture_default_str()->check(CLI::Range(1, 100));
+  contact->add_option("--line-start", c->data.line_start_s, "seconds after the line's start whose windows are all kept, whatever the stride")
+      ->capture_default_str()->check(CLI::Range(0.0, 10.0));
   addContactArrivalOptions(*contact, c->data);
   contact->add_option("--epochs", c->training.epochs, "training epochs")->capture_default_str()->check(CLI::Range(1, 100000));
   contact->add_option("--seed", c->data.seed, "seed of the training set (validation: seed + 1) and of the training")->capture_default_str();

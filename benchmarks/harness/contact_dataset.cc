@@ -237,14 +237,16 @@ TrialOutput runTrial(int index, const ContactDatasetOptions& o, const KinematicC
       if (touching && t.onset < 0 && !t.contact_at_reset) t.onset = now - reset_time;
       if (fired && t.threshold_fired < 0) t.threshold_fired = now - reset_time;
     }
-    if (phase != Phase::kHome && window.add(state) && window.full() && windows_seen++ % std::max(1, o.stride) == 0) {
+    const double span_start = now - (o.window - 1) * o.period_s;  // the oldest sample's time, once the window is full
+    const bool line_start = reset_time >= 0 && span_start >= reset_time - 1e-9 && span_start < reset_time + o.line_start_s - 1e-9;
+    if (phase != Phase::kHome && window.add(state) && window.full() && (windows_seen++ % std::max(1, o.stride) == 0 || line_start)) {
       ContactSample sample;
       sample.window.resize(static_cast<size_t>(o.window) * kContactSignals);
       window.copyTo(sample.window.data());
       // The paper's label: a contact within the window's span (a touch that flickers is one event).
       sample.label = last_touch >= now - (o.window - 1) * o.period_s - 1e-9;
       sample.threshold = fired;
-      sample.armed = reset_time >= 0 && now - (o.window - 1) * o.period_s >= reset_time - 1e-9;
+      sample.armed = reset_time >= 0 && span_start >= reset_time - 1e-9;
       sample.trial = index;
       sample.time = now;  // made relative to the reset below
       out.samples.push_back(std::move(sample));
