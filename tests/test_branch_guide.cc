@@ -154,6 +154,25 @@ TEST_F(Guide, PoseGoalsTheArmStopsGettingCloserToSendItToAConfigurationAtAGoal) 
   EXPECT_EQ(arrived.stalls(), 0);
 }
 
+// In its own thread the stall is kept until a check can take it: the held arm gets its detour there too.
+TEST_F(Guide, InItsOwnThreadAStallWaitsForTheNextCheck) {
+  Vec7 q_goal = pandaHome();
+  q_goal[0] += 0.4;
+  q_goal[3] += 0.3;
+  const std::vector<Pose> goals{chain_.tipPose(q_goal)};
+  BranchGuide guide(chain_, collision_, {}, 0.15, 0.05);
+  guide.setAsync();
+  std::optional<Vec7> detour;
+  for (int k = 0; k < 20000 && !detour; ++k) {
+    detour = guide.update(0.001 * k, pandaHome(), goals, obstacles_);
+    if (!detour) std::this_thread::sleep_for(std::chrono::microseconds(50));
+  }
+  ASSERT_TRUE(detour);
+  EXPECT_EQ(guide.stalls(), 1);
+  EXPECT_EQ(guide.detours(), 1);
+  EXPECT_LE((chain_.tipPose(*detour).translation() - goals[0].translation()).norm(), BranchGuideConfig{}.position_tolerance + 1e-9);
+}
+
 TEST_F(Guide, AGoalOutOfReachIsReportedOncePerCheck) {
   BranchGuide guide(chain_, collision_, {}, 0.15, 0.05);
   Pose far = chain_.tipPose(pandaHome());

@@ -293,8 +293,8 @@ TEST(ContactDataset, IsSeededWhateverTheJobsAndLabelledBySimulatedContact) {
   EXPECT_NE(makeContactDataset(o, chain, tp.collision, pool).samples[300].window, one.samples[300].window) << "another seed, other trials";
 }
 
-// With a stride, the line's first windows (spans starting within line_start_s of the reset) are all kept:
-// the start's transient comes once per trial, and there the detector must stay quiet.
+// With a stride, the first windows after the detector's reset (spans starting within line_start_s of it:
+// the line's start, or the wait before it) are all kept.
 TEST(ContactDataset, KeepsEveryWindowOfTheLinesStartWhateverTheStride) {
   const TrialPool tp;
   ContactDatasetOptions o;
@@ -318,7 +318,9 @@ TEST(ContactDataset, KeepsEveryWindowOfTheLinesStartWhateverTheStride) {
   ASSERT_GE(kept.size(), 3u);
   for (int k : kept) EXPECT_EQ(k, 10);  // 0.1 s of 10 ms steps
   o.line_start_s = 0;
-  for (int k : startWindows(makeContactDataset(o, tp.chain, tp.collision, tp.scenarios))) EXPECT_LE(k, 1);
+  const std::vector<int> strided = startWindows(makeContactDataset(o, tp.chain, tp.collision, tp.scenarios));
+  ASSERT_GE(strided.size(), 3u);
+  for (int k : strided) EXPECT_LE(k, 1);
 }
 
 // As the Grasp state's line after an MPC approach: it starts at the standoff tolerance with the arm moving.

@@ -52,9 +52,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"location_pepper_bottle_center_cap", "", "mpc-goalset", 5.40},
                       Case{"top_centre_turned_45", kTopCentre45, "mpc", 6.87},  // 14.11 s without the guide
                       Case{"top_left_turned_45", kTopLeft45, "mpc", 7.51},
-                      Case{"rotation_banana", "", "mpc", 4.73},
+                      Case{"rotation_banana", "", "mpc", 4.73},  // timed out with the settling hinge on position alone
                       // the guide's stall rule waits stall_s (2 s) before its detour
-                      Case{"location_pepper_bottle_right_cap", "", "mpc", 10.24, 12.0}),  // timed out with the settling hinge on position alone
+                      Case{"location_pepper_bottle_right_cap", "", "mpc", 10.24, 12.0}),  // IK reached it only 2 rad away
     [](const ::testing::TestParamInfo<Case>& i) {
       std::string n = std::string(i.param.name) + "_" + i.param.method;
       for (char& ch : n)

@@ -366,7 +366,7 @@ int main(int argc, char** argv) {
   contact->add_option("--test-samples", c->test_samples, "held-out test windows")->capture_default_str()->check(CLI::Range(100, 10000000));
   contact->add_option("--test-seed", c->test_seed, "seed of the test set (contact-eval's default)")->capture_default_str();
   contact->add_option("--stride", c->stride, "keep every n-th window of a training or validation trial")->capture_default_str()->check(CLI::Range(1, 100));
-  contact->add_option("--line-start", c->data.line_start_s, "seconds after the line's start whose windows are all kept, whatever the stride")
+  contact->add_option("--line-start", c->data.line_start_s, "seconds after the detector's reset (the line's start, or a wait before it) whose windows are all kept, whatever the stride")
       ->capture_default_str()->check(CLI::Range(0.0, 10.0));
   addContactArrivalOptions(*contact, c->data);
   contact->add_option("--epochs", c->training.epochs, "training epochs")->capture_default_str()->check(CLI::Range(1, 100000));

@@ -58,8 +58,9 @@ struct ContactDatasetOptions {
   int window = 5;             // the paper's T
   double period_s = 0.01;     // between a window's samples
   int stride = 1;             // keep every stride-th window of a trial (more trials for the same count)
-  // ... except the line's first windows, those starting within this of the reset, all kept (0: none): the
-  // start's transient comes once per trial, and there a detector must stay quiet. Tried at 0.1 (README).
+  // ... except the first windows after the detector's reset (the line's start, or the wait before it),
+  // those starting within this of it, all kept (0: none): the start comes once per trial, and there a
+  // detector must stay quiet. Tried at 0.1 (README).
   double line_start_s = 0;
   ForceThresholdConfig threshold;  // the detector compared against
   // Trials whose line starts as the Grasp state's does after an approach: the move begins when the hand

@@ -29,8 +29,8 @@ void fields(ConfigFields& f, BranchGuideConfig& c) {
   f.field("random_seeds", c.random_seeds, 0, 10000);
   f.field("position_tolerance", c.position_tolerance, 1e-6, 0.1);
   f.field("angle_tolerance_deg", c.angle_tolerance_deg, 1e-3, 30);
-  f.field("stall_s", c.stall_s, 0.1, 60);
-  f.field("stall_progress", c.stall_progress, 0, 1);
+  f.field("stall_s", c.stall_s, 0.1, 3600);
+  f.field("stall_progress", c.stall_progress, 0.001, 1);
 }
 
 BranchGuide::BranchGuide(const KinematicChain& chain, const CollisionModel& collision, const BranchGuideConfig& config,
@@ -41,6 +41,7 @@ BranchGuide::BranchGuide(const KinematicChain& chain, const CollisionModel& coll
 void BranchGuide::reset() {
   target_.reset();
   reference_error_ = 0;
+  pending_stall_ = false;
   checked_at_ = -1e9;
   if (async_) {  // a check in flight was for the motion before: its outcome is dropped when it comes
     const int state = async_->state.load(std::memory_order_acquire);
@@ -64,12 +65,14 @@ std::optional<Vec7> BranchGuide::update(double t, const Vec7& q, const std::vect
     } else if (t - progress_at_ > config_.detour_stall_s) {
       // The MPC does not get there (the way is blocked): these goals are given up.
       target_.reset();
+      reference_error_ = 0;  // the stall watch starts over from here
       unreachable_ = true;
       checked_at_ = t;
       return std::nullopt;
     }
   }
-  const bool stall = !target_ && stalled(t, q, goals);
+  // A stall waits for the next check that can take it (in the guide's thread, one may be in flight).
+  if (!target_ && stalled(t, q, goals)) pending_stall_ = true;
   if (async_) {  // the real robot's loop: the check runs in the guide's thread, its outcome applied when ready
     if (async_->state.load(std::memory_order_acquire) == kCheckDone) {
       if (!discard_) apply(async_->decision, t, q);
@@ -77,10 +80,11 @@ std::optional<Vec7> BranchGuide::update(double t, const Vec7& q, const std::vect
       async_->state.store(kCheckIdle, std::memory_order_release);
       return target_;
     }
-    if ((!stall && t - checked_at_ < config_.check_period_s) || async_->state.load(std::memory_order_acquire) != kCheckIdle)
+    if ((!pending_stall_ && t - checked_at_ < config_.check_period_s) || async_->state.load(std::memory_order_acquire) != kCheckIdle)
       return target_;
     checked_at_ = t;
-    async_->stalled = stall;
+    async_->stalled = pending_stall_;
+    pending_stall_ = false;
     async_->q = q;
     async_->goals.assign(goals.begin(), goals.end());  // within the reserved room
     async_->obstacles = obstacles;
@@ -88,8 +92,10 @@ std::optional<Vec7> BranchGuide::update(double t, const Vec7& q, const std::vect
     async_->state.store(kCheckRequested, std::memory_order_release);
     return target_;
   }
-  if (!stall && t - checked_at_ < config_.check_period_s) return target_;
+  if (!pending_stall_ && t - checked_at_ < config_.check_period_s) return target_;
   checked_at_ = t;
+  const bool stall = pending_stall_;
+  pending_stall_ = false;
   apply(decide(q, goals, obstacles, target_, stall), t, q);
   return target_;
 }
@@ -122,6 +128,8 @@ void BranchGuide::apply(const Decision& d, double t, const Vec7& q) {
   }
   if (d.best) {
     ++detours_;
+    reference_error_ = 0;
+    pending_stall_ = false;
     best_left_ = (q - *d.best).cwiseAbs().maxCoeff();
     progress_at_ = t;
   }

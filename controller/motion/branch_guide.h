@@ -40,7 +40,7 @@ struct BranchGuideConfig {
   double angle_tolerance_deg = 10;
   // The pose goals stall: the TCP's error to the nearest goal, max(distance / position_tolerance, angle /
   // angle_tolerance_deg), above 1 and within (1 -+ stall_progress) of where it was stall_s ago.
-  double stall_s = 2.0;
+  double stall_s = 2.0;  // a large value (up to 3600) turns the rule off
   double stall_progress = 0.1;
 };
 void fields(ConfigFields& f, BranchGuideConfig& c);
@@ -104,6 +104,7 @@ class BranchGuide {
   double best_left_ = 0, progress_at_ = 0;  // the detour's progress
   int detours_ = 0, stalls_ = 0;
   double reference_error_ = 0, reference_at_ = 0;  // the stall watch's error and its time (0: not watching)
+  bool pending_stall_ = false;                      // a stall not yet taken by a check
   bool unreachable_ = false;
   std::unique_ptr<Async> async_;
   bool discard_ = false;  // loop thread: the check in flight was asked before reset()
