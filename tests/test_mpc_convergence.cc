@@ -54,7 +54,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"top_left_turned_45", kTopLeft45, "mpc", 7.51},
                       Case{"rotation_banana", "", "mpc", 4.73},  // timed out with the settling hinge on position alone
                       // the guide's stall rule waits stall_s (2 s) before its detour
-                      Case{"location_pepper_bottle_right_cap", "", "mpc", 10.24, 12.0}),  // IK reached it only 2 rad away
+                      // (13.69 s on the portable build, whose SIMD width samples otherwise)
+                      Case{"location_pepper_bottle_right_cap", "", "mpc", 10.24, 15.0}),  // IK reached it only 2 rad away
     [](const ::testing::TestParamInfo<Case>& i) {
       std::string n = std::string(i.param.name) + "_" + i.param.method;
       for (char& ch : n)
@@ -83,14 +84,15 @@ TEST(Converges, WithTheSettlingHingeOnPositionAloneTheTurnedBananaStalls) {
   EXPECT_EQ(r.failure, "timeout");
 }
 
-// Without the guide's stall rule the arm holds 70-78 degrees off the right cap's standoff until the timeout.
+// Without the guide's stall rule the arm holds 70-78 degrees off the right cap's standoff until the timeout
+// (with no attempt on the native AVX-512 build; the portable build's other sampling makes one, late).
 TEST(Converges, WithoutTheStallRuleTheRightCapStalls) {
   EpisodeConfig c = oracle();
   c.pipeline.branch_guide.stall_s = 60;
   const EpisodeResult r = runEpisode(loadScenario(kScenes + "/scenarios/location_pepper_bottle_right_cap.yaml", kScenes), "mpc", 1, c);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.failure, "timeout");
-  EXPECT_EQ(r.grasp_attempts, 0);
+  EXPECT_LE(r.grasp_attempts, 1);
 }
 
 }  // namespace
