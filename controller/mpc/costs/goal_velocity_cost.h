@@ -9,7 +9,7 @@
 
 #include "controller/common/config_fields.h"
 #include "controller/mpc/cost_term.h"
-#include "controller/geometry/primitive_distance.h"
+#include "controller/mpc/costs/goal_distances.h"
 
 namespace handover {
 
@@ -38,15 +38,9 @@ class GoalVelocityCost final : public CostTermT<GoalVelocityCost> {
     V near = V{};
     if (g.num_tcp_goals > 0) {
       for (int i = 0; i < g.num_tcp_goals; ++i) {
-        const V pos = geometry::norm3(k.tcp_p[0] - g.goal_p[i][0], k.tcp_p[1] - g.goal_p[i][1], k.tcp_p[2] - g.goal_p[i][2]);
-        V near_i = simd::vmax(S(1) - pos * static_cast<S>(1.0 / c_.radius), V{});
-        if (!by_position_) {
-          V trace = V{};
-          for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) trace = trace + k.tcp_R[r][c] * g.goal_R[i][r][c];
-          const V rot = simd::vsqrt(simd::vmax(S(6) - S(2) * trace, V{}));
-          near_i = near_i * simd::vmax(S(1) - rot * static_cast<S>(1.0 / rotation_radius_), V{});
-        }
+        V near_i = simd::vmax(S(1) - goalPositionDistance(k, g, i) * static_cast<S>(1.0 / c_.radius), V{});
+        if (!by_position_)
+          near_i = near_i * simd::vmax(S(1) - goalRotationDistance(k, g, i) * static_cast<S>(1.0 / rotation_radius_), V{});
         near = simd::vmax(near, near_i);
       }
     } else {

@@ -4,7 +4,7 @@
 // ||I - M||_F = sqrt(6 - 2 trace(M)) for a rotation M, and the rotation does not change the second norm.
 #include "controller/common/config_fields.h"
 #include "controller/mpc/cost_term.h"
-#include "controller/geometry/primitive_distance.h"
+#include "controller/mpc/costs/goal_distances.h"
 
 namespace handover {
 
@@ -28,11 +28,8 @@ class PoseGoalCost final : public CostTermT<PoseGoalCost> {
     if (g.num_tcp_goals == 0) return;
     V best = V{} + S(1e30);
     for (int i = 0; i < g.num_tcp_goals; ++i) {
-      V trace = V{};
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) trace = trace + k.tcp_R[r][c] * g.goal_R[i][r][c];
-      const V rot = simd::vsqrt(simd::vmax(S(6) - S(2) * trace, V{}));
-      const V pos = geometry::norm3(k.tcp_p[0] - g.goal_p[i][0], k.tcp_p[1] - g.goal_p[i][1], k.tcp_p[2] - g.goal_p[i][2]);
+      const V rot = goalRotationDistance(k, g, i);
+      const V pos = goalPositionDistance(k, g, i);
       best = simd::vmin(best, static_cast<S>(c_.alpha_rot) * rot + static_cast<S>(c_.alpha_pos) * pos);
     }
     cost = cost + best * static_cast<S>(c_.weight);
