@@ -238,8 +238,8 @@ TrialOutput runTrial(int index, const ContactDatasetOptions& o, const KinematicC
       if (fired && t.threshold_fired < 0) t.threshold_fired = now - reset_time;
     }
     const double span_start = now - (o.window - 1) * o.period_s;  // the oldest sample's time, once the window is full
-    const bool line_start = reset_time >= 0 && span_start >= reset_time - 1e-9 && span_start < reset_time + o.line_start_s - 1e-9;
-    if (phase != Phase::kHome && window.add(state) && window.full() && (windows_seen++ % std::max(1, o.stride) == 0 || line_start)) {
+    const bool soon_after_reset = reset_time >= 0 && span_start >= reset_time - 1e-9 && span_start < reset_time + o.line_start_s - 1e-9;
+    if (phase != Phase::kHome && window.add(state) && window.full() && (windows_seen++ % std::max(1, o.stride) == 0 || soon_after_reset)) {
       ContactSample sample;
       sample.window.resize(static_cast<size_t>(o.window) * kContactSignals);
       window.copyTo(sample.window.data());
