@@ -19,6 +19,7 @@ Command addContactEval(CLI::App& app) {
     ContactDatasetOptions data;
     std::string out, model;
     double probability = 0.5;
+    int consecutive = 1;
     bool windows = false;
   };
   auto o = std::make_shared<Options>();
@@ -34,6 +35,9 @@ Command addContactEval(CLI::App& app) {
   c->add_option("--out", o->out, "folder to write")->required();
   c->add_option("--model", o->model, "a contact model file (default: the shipped scenes/models/contact.tcn)");
   c->add_option("--probability", o->probability, "the learned detector fires at this probability")->capture_default_str()->check(CLI::Range(0.01, 0.99));
+  c->add_option("--consecutive", o->consecutive, "the learned detector fires after this many evaluations in a row at the probability (contact.learned_consecutive)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
   c->add_flag("--windows", o->windows, "also write DIR/windows.csv: every window's trial, time from the reset, label, the "
                                        "threshold detector's output and the 100 signals");
   addContactArrivalOptions(*c, o->data);
@@ -51,9 +55,9 @@ Command addContactEval(CLI::App& app) {
     const CollisionModel collision = CollisionModel::fromYamlFile(collisionSpheresPath(scenes), chain);
     const ContactDataset data = makeContactDataset(d, chain, collision, scenarios);
     const std::vector<double> p = contactProbabilities(net, data);
-    const nlohmann::json metrics = contactEvaluation(data, p, o->probability);
+    const nlohmann::json metrics = contactEvaluation(data, p, o->probability, o->consecutive);
     std::vector<std::pair<fs::path, std::string>> files{{fs::path(o->out) / "predictions.csv", contactPredictionsCsv(data, p)},
-                                                        {fs::path(o->out) / "trials.csv", contactTrialsCsv(data, p, o->probability)},
+                                                        {fs::path(o->out) / "trials.csv", contactTrialsCsv(data, p, o->probability, o->consecutive)},
                                                         {fs::path(o->out) / "metrics.json", metrics.dump(2) + "\n"}};
     if (o->windows) files.push_back({fs::path(o->out) / "windows.csv", contactDatasetCsv(data)});
     writeWholeSet(files);

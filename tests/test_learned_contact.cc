@@ -10,10 +10,12 @@
 #include <fstream>
 #include <map>
 #include <random>
+#include <sstream>
 
 #include <unistd.h>
 
 #include "benchmarks/harness/contact_dataset.h"
+#include "benchmarks/harness/contact_evaluation.h"
 #include "benchmarks/harness/contact_metrics.h"
 #include "benchmarks/harness/suite.h"
 #include "controller/common/input_error.h"
@@ -226,6 +228,53 @@ TEST(LearnedContact, FiresOnAFullWindowWhoseProbabilityReachesTheThreshold) {
   EXPECT_GT(detector.lastProbability(), 0.99);
 }
 
+// The same net under a guard of 3 evaluations in a row: one evaluation every 10 ms of the 1 kHz samples.
+TEST(LearnedContact, WithConsecutiveFiresOnlyAfterThatManyEvaluationsInARow) {
+  std::vector<TemporalConvNet::Layer> layers;
+  Matrix W = Matrix::Zero(1, kContactSignals);
+  W(0, 16) = 2;
+  layers.push_back({1, W, Vector::Constant(1, -10 + 100)});
+  TemporalConvNet::Layer pick{5, Matrix::Zero(1, 5), Vector::Constant(1, -100)};
+  pick.W(0, 4) = 1;
+  layers.push_back(pick);
+  const TemporalConvNet net("contact", 5, 0.01, layers, Vector::Zero(kContactSignals), Vector::Ones(kContactSignals));
+  EXPECT_THROW(LearnedContact(net, 0.5, 0), std::invalid_argument);
+  // force(k): the wrist force at sample k; returns the first sample the detector fires at (-1: never).
+  auto firstFiring = [&](int consecutive, auto force) {
+    LearnedContact detector(net, 0.5, consecutive);
+    RobotState s;
+    detector.reset(s);
+    for (int k = 0; k < 300; ++k) {
+      s.time = 0.001 * k;
+      s.O_F_ext_hat_K[2] = force(k);
+      if (detector.update(s)) return k;
+    }
+    return -1;
+  };
+  auto step = [](int k) { return k < 100 ? 1.0 : 8.0; };
+  EXPECT_EQ(firstFiring(1, step), 100);
+  EXPECT_EQ(firstFiring(3, step), 120) << "the third evaluation above";
+  // Above for two evaluations (100 and 110 ms), below at 120 ms, above again from 130 ms: the run restarts.
+  auto broken = [](int k) { return k >= 100 && k < 120 ? 8.0 : k >= 130 ? 8.0 : 1.0; };
+  EXPECT_EQ(firstFiring(3, broken), 150);
+  EXPECT_EQ(firstFiring(2, broken), 110);
+  // A reset between the evaluations starts the count again.
+  LearnedContact detector(net, 0.5, 2);
+  RobotState s;
+  detector.reset(s);
+  s.O_F_ext_hat_K[2] = 8.0;
+  for (int k = 0; k < 100; ++k) {
+    s.time = 0.001 * k;
+    detector.update(s);
+  }
+  ASSERT_TRUE(detector.update(s));
+  detector.reset(s);
+  s.time = 0.1;
+  EXPECT_FALSE(detector.update(s)) << "one evaluation since the reset";
+  s.time = 0.11;
+  EXPECT_TRUE(detector.update(s));
+}
+
 TEST(ContactMetrics, AurocCountsAndLatency) {
   EXPECT_DOUBLE_EQ(auroc({false, false, true, true}, {0.1, 0.2, 0.8, 0.9}), 1.0);
   EXPECT_DOUBLE_EQ(auroc({false, false, true, true}, {0.9, 0.8, 0.2, 0.1}), 0.0);
@@ -258,6 +307,44 @@ struct TrialPool {
   std::vector<Scenario> scenarios{loadScenario(scenes + "/scenarios/location_cracker_box_center_side.yaml", scenes),
                                   loadScenario(scenes + "/scenarios/location_banana_center_middle.yaml", scenes)};
 };
+
+// The evaluation's firing rule is the detector's: the n-th armed window in a row at the probability, the
+// count restarting below it and at each trial.
+TEST(ContactEvaluation, TimesTheLearnedFiringAsTheDetectorWithConsecutive) {
+  ContactDataset data;
+  const std::vector<double> p = {0.9, 0.9, 0.1, 0.9, 0.9, 0.9, /* trial 1 */ 0.9, 0.9, 0.9};
+  for (size_t i = 0; i < p.size(); ++i) {
+    ContactSample s;
+    s.trial = i < 6 ? 0 : 1;
+    s.time = 0.01 * static_cast<double>(i < 6 ? i : i - 6);
+    s.armed = !(s.trial == 0 && i == 0);  // trial 0's first window predates the reset
+    data.samples.push_back(s);
+  }
+  for (int t = 0; t < 2; ++t) {
+    ContactTrial trial;
+    trial.trial = t;
+    trial.onset = 0.02;
+    data.trials.push_back(trial);
+  }
+  auto fired = [&](int consecutive) {
+    std::istringstream csv(contactTrialsCsv(data, p, 0.5, consecutive));
+    std::string line;
+    std::getline(csv, line);
+    std::vector<double> out;
+    while (std::getline(csv, line)) {
+      std::stringstream row(line);
+      std::string field;
+      for (int f = 0; f < 5; ++f) std::getline(row, field, ',');
+      out.push_back(std::stod(field));
+    }
+    return out;
+  };
+  EXPECT_EQ(fired(1), (std::vector<double>{0.01, 0.0}));
+  EXPECT_EQ(fired(2), (std::vector<double>{0.04, 0.01}));
+  EXPECT_EQ(fired(3), (std::vector<double>{0.05, 0.02})) << "trial 1 does not continue trial 0's run";
+  EXPECT_EQ(fired(4), (std::vector<double>{-1.0, -1.0}));
+  EXPECT_EQ(contactEvaluation(data, p, 0.5, 3)["fire_consecutive"], 3);
+}
 
 TEST(ContactDataset, IsSeededWhateverTheJobsAndLabelledBySimulatedContact) {
   const TrialPool tp;

@@ -24,13 +24,18 @@ nlohmann::json latencyJson(const LatencySummary& s) {
           {"misses", s.misses}, {"quiet", s.quiet}, {"median_ms", num(s.median_ms)}, {"p95_ms", num(s.p95_ms)}};
 }
 
-// The learned detector's first firing per trial, s from the reset (-1: never).
-std::map<int, double> learnedFirings(const ContactDataset& data, const std::vector<double>& p, double fire) {
+// The learned detector's first firing per trial, s from the reset (-1: never): its `consecutive`-th armed
+// window in a row at or above `fire`.
+std::map<int, double> learnedFirings(const ContactDataset& data, const std::vector<double>& p, double fire, int consecutive) {
   std::map<int, double> first;
+  int run = 0, trial = -1;
   for (size_t i = 0; i < data.samples.size(); ++i) {
     const ContactSample& s = data.samples[i];
+    if (s.trial != trial) run = 0;
+    trial = s.trial;
     double& fired = first.emplace(s.trial, -1.0).first->second;
-    if (s.armed && p[i] >= fire && fired < 0) fired = s.time;
+    run = s.armed && p[i] >= fire ? run + 1 : 0;
+    if (run >= consecutive && fired < 0) fired = s.time;
   }
   return first;
 }
@@ -58,7 +63,7 @@ std::vector<double> contactProbabilities(const TemporalConvNet& net, const Conta
   return p;
 }
 
-nlohmann::json contactEvaluation(const ContactDataset& data, const std::vector<double>& p, double fire) {
+nlohmann::json contactEvaluation(const ContactDataset& data, const std::vector<double>& p, double fire, int consecutive) {
   std::vector<bool> labels, armed_labels, armed_threshold_labels;
   std::vector<double> armed_p, armed_threshold;
   for (size_t i = 0; i < data.samples.size(); ++i) {
@@ -73,12 +78,13 @@ nlohmann::json contactEvaluation(const ContactDataset& data, const std::vector<d
   auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   nlohmann::json j;
   j["fire_probability"] = fire;
+  j["fire_consecutive"] = consecutive;
   j["trials"] = data.trials.size();
   j["windows"] = {{"auroc", num(auroc(labels, p))}, {"at_fire_probability", countsJson(countAt(labels, p, fire))}};
   j["armed_windows"] = {{"auroc", num(auroc(armed_labels, armed_p))},
                         {"at_fire_probability", countsJson(countAt(armed_labels, armed_p, fire))},
                         {"threshold_detector", countsJson(countAt(armed_labels, armed_threshold, 0.5))}};
-  const std::map<int, double> learned = learnedFirings(data, p, fire);
+  const std::map<int, double> learned = learnedFirings(data, p, fire, consecutive);
   std::vector<TrialFiring> ours, theirs;
   for (const ContactTrial& t : data.trials) {
     if (t.contact_at_reset) continue;  // touching already: no onset to time
@@ -98,8 +104,8 @@ std::string contactPredictionsCsv(const ContactDataset& data, const std::vector<
   return out.str();
 }
 
-std::string contactTrialsCsv(const ContactDataset& data, const std::vector<double>& p, double fire) {
-  const std::map<int, double> learned = learnedFirings(data, p, fire);
+std::string contactTrialsCsv(const ContactDataset& data, const std::vector<double>& p, double fire, int consecutive) {
+  const std::map<int, double> learned = learnedFirings(data, p, fire, consecutive);
   std::ostringstream out;
   out.precision(6);
   out << "trial,scenario,onset_s,contact_at_reset,learned_fired_s,threshold_fired_s,line_speed,depth,push,pull,back_out,off_centre,moving_start,arrival\n";

@@ -16,14 +16,17 @@ std::vector<double> contactProbabilities(const TemporalConvNet& net, const Conta
 
 // Windows (all, and the armed ones: the detector running since the reset): AUROC, accuracy beside the
 // all-negative rate, precision, recall, F1 at `fire_probability`; the threshold detector's counts on the
-// armed windows; per-trial detection latency of both (the learned one fires at its first armed window at
-// or above `fire_probability`, as LearnedContact does at run time).
-nlohmann::json contactEvaluation(const ContactDataset& data, const std::vector<double>& probability, double fire_probability);
+// armed windows; per-trial detection latency of both (the learned one fires at the `consecutive`-th armed
+// window in a row at or above `fire_probability`, as LearnedContact does at run time; the windows of a
+// trial are its evaluations one net period apart where the set keeps every one, stride 1).
+nlohmann::json contactEvaluation(const ContactDataset& data, const std::vector<double>& probability, double fire_probability,
+                                 int consecutive = 1);
 
 // label,probability: one row per window.
 std::string contactPredictionsCsv(const ContactDataset& data, const std::vector<double>& probability);
 // trial,scenario,onset_s,contact_at_reset,learned_fired_s,threshold_fired_s,line_speed,depth,push,pull,back_out,
 // off_centre,moving_start
-std::string contactTrialsCsv(const ContactDataset& data, const std::vector<double>& probability, double fire_probability);
+std::string contactTrialsCsv(const ContactDataset& data, const std::vector<double>& probability, double fire_probability,
+                             int consecutive = 1);
 
 }  // namespace handover

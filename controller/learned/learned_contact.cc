@@ -1,6 +1,7 @@
 #include "controller/learned/learned_contact.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "controller/common/input_error.h"
 
@@ -14,9 +15,11 @@ TemporalConvNet LearnedContact::loadNet(const std::string& path) {
   return net;
 }
 
-LearnedContact::LearnedContact(TemporalConvNet net, double probability)
-    : net_(std::move(net)), window_(net_.window(), net_.period()), threshold_(probability),
-      x_(net_.window() * kContactSignals, 1) {}
+LearnedContact::LearnedContact(TemporalConvNet net, double probability, int consecutive)
+    : net_(std::move(net)), window_(net_.window(), net_.period()), threshold_(probability), consecutive_(consecutive),
+      x_(net_.window() * kContactSignals, 1) {
+  if (consecutive < 1) throw std::invalid_argument("LearnedContact: consecutive must be at least 1");
+}
 
 bool LearnedContact::update(const RobotState& state) {
   if (window_.add(state)) {
@@ -24,11 +27,12 @@ bool LearnedContact::update(const RobotState& state) {
       window_.copyTo(x_.data());
       net_.forward(x_, logit_, work_);
       probability_ = 1 / (1 + std::exp(-double(logit_[0])));
-      fired_ = probability_ >= threshold_;
+      above_ = probability_ >= threshold_ ? above_ + 1 : 0;
     } else {
       probability_ = 0;
-      fired_ = false;
+      above_ = 0;
     }
+    fired_ = above_ >= consecutive_;
   }
   return fired_;
 }

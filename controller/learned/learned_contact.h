@@ -1,7 +1,9 @@
 #pragma once
 // The paper's learned contact detector: its temporal conv net on the window of the robot's last samples
 // (contact_window.h), run on every new sample; fires while the contact probability is at least the
-// configured one. It needs a full window after being fed again (the Grasp state feeds it only on its line).
+// configured one in `consecutive` evaluations in a row (the threshold detector's guard against a single
+// spike, counted in net periods). It needs a full window after being fed again (the Grasp state feeds it
+// only on its line).
 #include <string>
 #include <vector>
 
@@ -15,10 +17,13 @@ class LearnedContact final : public ContactDetector {
  public:
   // InputError naming the file for a missing, malformed, truncated or wrong-shaped model (20 signals).
   static TemporalConvNet loadNet(const std::string& path);
-  LearnedContact(TemporalConvNet net, double probability);
+  LearnedContact(TemporalConvNet net, double probability, int consecutive = 1);
 
   // The window is kept: the signals before the line are as much the past as any (a gap clears it).
-  void reset(const RobotState&) override { fired_ = false; }
+  void reset(const RobotState&) override {
+    fired_ = false;
+    above_ = 0;
+  }
   bool update(const RobotState& state) override;
   double lastProbability() const { return probability_; }
 
@@ -26,6 +31,8 @@ class LearnedContact final : public ContactDetector {
   TemporalConvNet net_;
   ContactWindow window_;
   double threshold_;
+  int consecutive_;
+  int above_ = 0;  // evaluations in a row at or above threshold_
   double probability_ = 0;
   bool fired_ = false;
   TemporalConvNet::Matrix x_;

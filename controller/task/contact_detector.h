@@ -31,12 +31,14 @@ inline void fields(ConfigFields& f, ForceThresholdConfig& c) {
 struct ContactConfig {
   std::string detector = "threshold";  // or learned (the paper's net: scenes/models/contact.tcn, `handover train contact`)
   ForceThresholdConfig threshold;
-  double probability = 0.5;            // learned: fires at this contact probability
+  double probability = 0.5;            // learned: fires at this contact probability ...
+  int learned_consecutive = 1;         // ... in this many evaluations in a row (one every net period)
 };
 inline void fields(ConfigFields& f, ContactConfig& c) {
   f.field("detector", c.detector, {"threshold", "learned"});
   fields(f, c.threshold);
   f.field("probability", c.probability, 0.01, 0.99);
+  f.field("learned_consecutive", c.learned_consecutive, 1, 100);
 }
 
 class ForceThresholdContact final : public ContactDetector {

@@ -249,6 +249,7 @@ contact:
   force_threshold_n: 4
   consecutive: 5                   # periods above the threshold before it fires
   probability: 0.5                 # learned: fires at this contact probability
+  learned_consecutive: 1           # learned: ... in this many evaluations in a row (one per net period, 10 ms)
 
 # The obstacle model built from perception: the tracked hand as a sphere on the palm centre and capsules
 # on the tracked joints (0: that part left out).
