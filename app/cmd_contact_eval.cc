@@ -19,7 +19,7 @@ Command addContactEval(CLI::App& app) {
     ContactDatasetOptions data;
     std::string out, model;
     double probability = 0.5;
-    int consecutive = 1;
+    int consecutive = ContactConfig{}.learned_consecutive;
     bool windows = false;
   };
   auto o = std::make_shared<Options>();

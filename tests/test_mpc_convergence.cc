@@ -89,10 +89,22 @@ TEST(Converges, WithTheSettlingHingeOnPositionAloneTheTurnedBananaStalls) {
 TEST(Converges, WithoutTheStallRuleTheRightCapStalls) {
   EpisodeConfig c = oracle();
   c.pipeline.branch_guide.stall_s = 60;
+  c.pipeline.task.grasp_hold_s = 0;  // the default; the hold takes it too (below)
   const EpisodeResult r = runEpisode(loadScenario(kScenes + "/scenarios/location_pepper_bottle_right_cap.yaml", kScenes), "mpc", 1, c);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.failure, "timeout");
   EXPECT_LE(r.grasp_attempts, 1);
+}
+
+// Much of that stall is the target flickering out of the oracle's grasp set: held through its dropouts
+// (task.grasp_hold_s), the right cap is taken without the stall rule (6.18 s approach on the native build).
+TEST(Converges, WithTheGraspHoldTheRightCapIsTakenWithoutTheStallRule) {
+  EpisodeConfig c = oracle();
+  c.pipeline.branch_guide.stall_s = 60;
+  c.pipeline.task.grasp_hold_s = 1.0;
+  const EpisodeResult r = runEpisode(loadScenario(kScenes + "/scenarios/location_pepper_bottle_right_cap.yaml", kScenes), "mpc", 1, c);
+  EXPECT_TRUE(r.success) << r.failure;
+  EXPECT_LT(r.approach_time_s, 15.0);
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ struct ContactConfig {
   std::string detector = "threshold";  // or learned (the paper's net: scenes/models/contact.tcn, `handover train contact`)
   ForceThresholdConfig threshold;
   double probability = 0.5;            // learned: fires at this contact probability ...
-  int learned_consecutive = 1;         // ... in this many evaluations in a row (one every net period)
+  int learned_consecutive = 3;         // ... in this many evaluations in a row (one every net period; README)
 };
 inline void fields(ConfigFields& f, ContactConfig& c) {
   f.field("detector", c.detector, {"threshold", "learned"});

@@ -182,6 +182,7 @@ task:
   missed_width: 0.004              # m: fingers closer than this after closing mean a missed grasp
   grasp_smoothing: 0.7             # weight of the previous estimate of the selected grasp
   grasp_smoothing_gate: 0.02       # m (+0.043 per rad) beyond which the grasp has moved: taken as seen
+  grasp_hold_s: 0                  # s the selected grasp missing from an update stays the target (0: off)
   max_goal_set: 8
   goal_set_separation: 0.06        # m between goal-set grasps
   place_position: [0.3, -0.45, 0.3]   # TCP pointing down, base frame, m
@@ -249,7 +250,7 @@ contact:
   force_threshold_n: 4
   consecutive: 5                   # periods above the threshold before it fires
   probability: 0.5                 # learned: fires at this contact probability
-  learned_consecutive: 1           # learned: ... in this many evaluations in a row (one per net period, 10 ms)
+  learned_consecutive: 3           # learned: ... in this many evaluations in a row (one per net period, 10 ms)
 
 # The obstacle model built from perception: the tracked hand as a sphere on the palm centre and capsules
 # on the tracked joints (0: that part left out).
