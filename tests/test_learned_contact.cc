@@ -344,6 +344,7 @@ TEST(ContactEvaluation, TimesTheLearnedFiringAsTheDetectorWithConsecutive) {
   EXPECT_EQ(fired(3), (std::vector<double>{0.05, 0.02})) << "trial 1 does not continue trial 0's run";
   EXPECT_EQ(fired(4), (std::vector<double>{-1.0, -1.0}));
   EXPECT_EQ(contactEvaluation(data, p, 0.5, 3)["fire_consecutive"], 3);
+  EXPECT_THROW(contactTrialsCsv(data, p, 0.5, 0), std::invalid_argument);
 }
 
 TEST(ContactDataset, IsSeededWhateverTheJobsAndLabelledBySimulatedContact) {

@@ -89,7 +89,6 @@ TEST(Converges, WithTheSettlingHingeOnPositionAloneTheTurnedBananaStalls) {
 TEST(Converges, WithoutTheStallRuleTheRightCapStalls) {
   EpisodeConfig c = oracle();
   c.pipeline.branch_guide.stall_s = 60;
-  c.pipeline.task.grasp_hold_s = 0;  // the default; the hold takes it too (below)
   const EpisodeResult r = runEpisode(loadScenario(kScenes + "/scenarios/location_pepper_bottle_right_cap.yaml", kScenes), "mpc", 1, c);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.failure, "timeout");
@@ -99,6 +98,9 @@ TEST(Converges, WithoutTheStallRuleTheRightCapStalls) {
 // Much of that stall is the target flickering out of the oracle's grasp set: held through its dropouts
 // (task.grasp_hold_s), the right cap is taken without the stall rule (6.18 s approach on the native build).
 TEST(Converges, WithTheGraspHoldTheRightCapIsTakenWithoutTheStallRule) {
+#if !defined(__AVX512F__)
+  GTEST_SKIP() << "measured on the native AVX-512 build only (other lane widths sample other particles)";
+#endif
   EpisodeConfig c = oracle();
   c.pipeline.branch_guide.stall_s = 60;
   c.pipeline.task.grasp_hold_s = 1.0;

@@ -258,10 +258,12 @@ TEST(TaskStateMachine, AHeldGraspDoesNotStartTheApproachNorStopTheNoGraspClock) 
   ASSERT_TRUE(rig.fsm->target());
   rig.hand = Eigen::Vector3d(0.6, 0, 0.3);
   rig.grasps.clear();
-  rig.run(0.9, [] { return false; });
+  rig.run(0.7, [] { return false; });  // updates 0.2-0.8 s after it was last seen
   EXPECT_TRUE(rig.fsm->target()) << "held";
   EXPECT_EQ(rig.fsm->state(), TaskState::kWait) << "not on a held grasp";
   EXPECT_GT(rig.fsm->presentedWithoutGrasp(rig.state.time), 0.3);
+  rig.run(0.4, [] { return false; });
+  EXPECT_FALSE(rig.fsm->target()) << "dropped 1 s after it was last seen";
   rig.grasps = {graspAt({0.55, 0, 0.3})};
   rig.run(1.0, [&] { return rig.fsm->state() != TaskState::kWait; });
   EXPECT_EQ(rig.fsm->state(), TaskState::kApproach) << "seen again";

@@ -27,6 +27,7 @@ nlohmann::json latencyJson(const LatencySummary& s) {
 // The learned detector's first firing per trial, s from the reset (-1: never): its `consecutive`-th armed
 // window in a row at or above `fire`.
 std::map<int, double> learnedFirings(const ContactDataset& data, const std::vector<double>& p, double fire, int consecutive) {
+  if (consecutive < 1) throw std::invalid_argument("contact evaluation: consecutive must be at least 1");
   std::map<int, double> first;
   int run = 0, trial = -1;
   for (size_t i = 0; i < data.samples.size(); ++i) {

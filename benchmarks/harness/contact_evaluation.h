@@ -18,7 +18,8 @@ std::vector<double> contactProbabilities(const TemporalConvNet& net, const Conta
 // all-negative rate, precision, recall, F1 at `fire_probability`; the threshold detector's counts on the
 // armed windows; per-trial detection latency of both (the learned one fires at the `consecutive`-th armed
 // window in a row at or above `fire_probability`, as LearnedContact does at run time; the windows of a
-// trial are its evaluations one net period apart where the set keeps every one, stride 1).
+// trial are its evaluations one net period apart where the set keeps every one, stride 1; the trainer
+// reports the network's own firing, consecutive 1, on its strided sets). std::invalid_argument below 1.
 nlohmann::json contactEvaluation(const ContactDataset& data, const std::vector<double>& probability, double fire_probability,
                                  int consecutive = 1);
 

@@ -129,7 +129,7 @@ void TaskStateMachine::onGrasps(double t, const std::vector<GraspCandidate>& all
   } else {
     const std::optional<GraspCandidate> previous = target_;
     const bool missing = previous && std::none_of(grasps.begin(), grasps.end(), [&](const GraspCandidate& g) { return g.id == previous->id; });
-    if (missing && target_seen_at_ >= 0 && t - target_seen_at_ <= config_.grasp_hold_s) {
+    if (missing && config_.grasp_hold_s > 0 && target_seen_at_ >= 0 && t - target_seen_at_ <= config_.grasp_hold_s) {
       target_unseen_ = true;  // keep it, and the selector's memory of it
       if (!grasps.empty()) no_grasp_since_ = -1;
       else if (no_grasp_since_ < 0) no_grasp_since_ = t;  // nothing seen: the no-grasp clock runs
@@ -274,6 +274,8 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
         if (gripper_.readOnce().width < config_.missed_width) {
           gripper_.move(config_.open_width, config_.close_speed);
           target_.reset();
+          target_seen_at_ = -1;
+          target_unseen_ = false;
           enter(TaskState::kApproach, t);
         } else {
           times_.retreat_done = t;

@@ -57,7 +57,8 @@ struct TaskConfig {
                                        // estimate has moved (the hand carries it): taken as seen, not averaged
   // The selected grasp missing from an update (its id not among the grasps: a filter's flicker) is kept
   // as the target this long after it was last seen, not replaced by the best of the rest; Grasp does not
-  // start on it until it is seen again (0: replaced at once; README: 1 s measured, not the default).
+  // start on it until it is seen again (0: replaced at once; README: 1 s measured, not the default). The
+  // goal set does not use it; longer than approach_stall_s, a held target's approach is given up first.
   double grasp_hold_s = 0.0;
   bool goal_set = false;            // approach all standoffs at once (mpc-goalset)
   int max_goal_set = 8;
