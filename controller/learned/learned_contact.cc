@@ -32,9 +32,8 @@ bool LearnedContact::update(const RobotState& state) {
       probability_ = 0;
       above_ = 0;
     }
-    fired_ = above_ >= consecutive_;
   }
-  return fired_;
+  return above_ >= consecutive_;
 }
 
 std::string shippedContactModel(const std::string& scenes_dir) { return scenes_dir + "/models/contact.tcn"; }

@@ -20,10 +20,7 @@ class LearnedContact final : public ContactDetector {
   LearnedContact(TemporalConvNet net, double probability, int consecutive = 1);
 
   // The window is kept: the signals before the line are as much the past as any (a gap clears it).
-  void reset(const RobotState&) override {
-    fired_ = false;
-    above_ = 0;
-  }
+  void reset(const RobotState&) override { above_ = 0; }
   bool update(const RobotState& state) override;
   double lastProbability() const { return probability_; }
 
@@ -32,9 +29,8 @@ class LearnedContact final : public ContactDetector {
   ContactWindow window_;
   double threshold_;
   int consecutive_;
-  int above_ = 0;  // evaluations in a row at or above threshold_
+  int above_ = 0;  // evaluations in a row at or above threshold_ (it fires from consecutive_ on)
   double probability_ = 0;
-  bool fired_ = false;
   TemporalConvNet::Matrix x_;
   TemporalConvNet::Vector logit_;
   std::vector<TemporalConvNet::Matrix> work_;

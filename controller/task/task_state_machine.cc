@@ -128,8 +128,9 @@ void TaskStateMachine::onGrasps(double t, const std::vector<GraspCandidate>& all
     target_ = ranked_.empty() ? std::nullopt : std::optional<GraspCandidate>(ranked_.front());
   } else {
     const std::optional<GraspCandidate> previous = target_;
-    const bool missing = previous && std::none_of(grasps.begin(), grasps.end(), [&](const GraspCandidate& g) { return g.id == previous->id; });
-    if (missing && config_.grasp_hold_s > 0 && target_seen_at_ >= 0 && t - target_seen_at_ <= config_.grasp_hold_s) {
+    const bool missing = previous && config_.grasp_hold_s > 0 &&
+                         std::none_of(grasps.begin(), grasps.end(), [&](const GraspCandidate& g) { return g.id == previous->id; });
+    if (missing && target_seen_at_ >= 0 && t - target_seen_at_ <= config_.grasp_hold_s) {
       target_unseen_ = true;  // keep it, and the selector's memory of it
       if (!grasps.empty()) no_grasp_since_ = -1;
       else if (no_grasp_since_ < 0) no_grasp_since_ = t;  // nothing seen: the no-grasp clock runs
@@ -155,14 +156,18 @@ void TaskStateMachine::onGrasps(double t, const std::vector<GraspCandidate>& all
   else if (no_grasp_since_ < 0) no_grasp_since_ = t;
 }
 
+void TaskStateMachine::dropTarget() {
+  target_.reset();
+  target_seen_at_ = -1;
+  target_unseen_ = false;
+}
+
 void TaskStateMachine::giveUpOnTarget(double t, const std::string& why) {
   if (state_ != TaskState::kApproach || !target_) return;
   for (const GraspCandidate& g : config_.goal_set ? ranked_ : std::vector<GraspCandidate>{*target_})
     avoided_.emplace_back(g.id, t + config_.avoid_grasp_s);
   log_ += std::to_string(t).substr(0, 6) + " gives up on grasp " + std::to_string(target_->id) + ": " + why + "\n";
-  target_.reset();
-  target_seen_at_ = -1;
-  target_unseen_ = false;
+  dropTarget();
   if (config_.goal_set) ranked_.clear();
   selector_.reset();
   best_approach_distance_ = 1e9;
@@ -273,9 +278,7 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
       if (stalled_clear || reached(T, standoff_pose_, config_.standoff_position, config_.standoff_angle_deg)) {
         if (gripper_.readOnce().width < config_.missed_width) {
           gripper_.move(config_.open_width, config_.close_speed);
-          target_.reset();
-          target_seen_at_ = -1;
-          target_unseen_ = false;
+          dropTarget();
           enter(TaskState::kApproach, t);
         } else {
           times_.retreat_done = t;

@@ -112,6 +112,7 @@ class TaskStateMachine {
   bool handPresented(double t) const;
   bool reached(const Pose& T, const Pose& goal, double position, double angle_deg) const;
   bool lineStalled(double t, double distance);
+  void dropTarget();  // no target, and no hold of one (grasp_hold_s)
 
   TaskConfig config_;
   GraspSelector& selector_;
