@@ -2,6 +2,8 @@
 // baseline's selection cost and the IK reachability.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "controller/robot/panda_constants.h"
 #include "controller/task/grasp_selector.h"
 #include "controller/task/ik_reachability.h"
@@ -67,6 +69,34 @@ TEST(OracleGraspSource, DropsGraspsThatWouldTouchTheHand) {
   ASSERT_EQ(repeat.size(), grasps.size());
   for (size_t i = 0; i < grasps.size(); ++i) EXPECT_TRUE(repeat[i].T_base_grasp.isApprox(grasps[i].T_base_grasp));
   std::printf("%zu of %d grasps clear of the hand\n", grasps.size(), source.graspsOnObject());
+}
+
+// A grasp near the hand passes the clearance check on some noise draws and not on others; once offered,
+// it stays until it has failed forget_after updates in a row (the camera's tracker keeps its grasps so).
+TEST(OracleGraspSource, KeepsAnOfferedGraspUntilItFailedForgetAfterUpdatesInARow) {
+  testing_support::HandoverRig rig(testing_support::scenario("object: pepper_bottle\nholding: base\nlocation: center\napproach: {duration_s: 0}\n"));
+  OracleGraspConfig config;
+  config.position_noise = 0.01;  // more flicker to test on
+  config.forget_after = 1;
+  OracleGraspSource each(*rig.handover, config, 5);
+  config.forget_after = 3;
+  OracleGraspSource kept(*rig.handover, config, 5);  // the same seed: the same draws
+  auto ids = [](const std::vector<GraspCandidate>& grasps) {
+    std::set<int> out;
+    for (const GraspCandidate& g : grasps) out.insert(g.id);
+    return out;
+  };
+  std::vector<std::set<int>> passed;
+  int flickers = 0;
+  for (int k = 0; k < 30; ++k) {
+    passed.push_back(ids(each.generate(0)));
+    const std::set<int> offered = ids(kept.generate(0));
+    std::set<int> expected;
+    for (int j = std::max(0, k - 2); j <= k; ++j) expected.insert(passed[j].begin(), passed[j].end());
+    EXPECT_EQ(offered, expected) << "update " << k;
+    flickers += static_cast<int>(offered.size() - passed.back().size());
+  }
+  EXPECT_GT(flickers, 10) << "the noise should make some grasps flicker";
 }
 
 TEST(Reachability, JointLimitWeightsAreOneMidRangeAndVanishAtTheLimits) {

@@ -96,6 +96,35 @@ TEST(HumanMotion, PushWithdrawAndRetreat) {
   EXPECT_NEAR(backed.dot(-s2.R_world_palm.col(2)), 0.08, 1e-9);
   EXPECT_NEAR((backed + 0.08 * s2.R_world_palm.col(2)).norm(), 0, 1e-9);
   EXPECT_LT((r.T_world_palm(4.3).translation() - s2.rest_position).norm(), 1e-12);
+  // Told where the gripper is, it also steps 5 cm aside from it, horizontally.
+  HumanMotion a(s2);
+  a.startRetreat(3.0, Eigen::Vector3d(0, -2, 0.5));
+  const Eigen::Vector3d aside = a.T_world_palm(3.6).translation() - s2.hand_position;
+  EXPECT_TRUE(aside.isApprox(-0.08 * s2.R_world_palm.col(2) + Eigen::Vector3d(0, -0.05, 0), 1e-9)) << aside.transpose();
+  EXPECT_LT((a.T_world_palm(4.3).translation() - s2.rest_position).norm(), 1e-12);
+}
+
+// From the left place the rest pose is 0.5 m back toward the body and 0.5 m to the side; leaving on the
+// diagonal, the fingers swept through the arm of a robot that had reached for the object (measured:
+// link5 at x 0.68, y 0.02). The hand pulls back toward the body before it moves sideways.
+TEST(HumanMotion, RetreatPullsBackTowardTheBodyBeforeMovingSideways) {
+  const Scenario s = loadScenarioText("object: pepper_bottle\nholding: cap\nlocation: left\ntremor_m: 0\n", "motion test", kScenes);
+  HumanMotion m(s);
+  m.startRetreat(3.0);  // retreat from 3.3 s to 4.3 s
+  const Eigen::Vector3d toward_body = Eigen::Vector3d(s.body.shoulder.x(), s.body.shoulder.y(), 0).normalized();
+  const Eigen::Vector3d out = s.hand_position - s.rest_position;
+  const double back = -toward_body.dot(out), sideways = (out - toward_body * toward_body.dot(out)).norm();
+  ASSERT_GT(back, 0.4);
+  ASSERT_GT(sideways, 0.4);
+  double most_sideways_while_near = 0;
+  for (double t = 3.3; t <= 4.3; t += 0.001) {
+    const Eigen::Vector3d d = m.T_world_palm(t).translation() - s.hand_position;
+    const double pulled = toward_body.dot(d), aside = (d - toward_body * pulled).cwiseProduct(Eigen::Vector3d(1, 1, 0)).norm();
+    if (pulled < 0.95 * back) most_sideways_while_near = std::max(most_sideways_while_near, aside);
+  }
+  EXPECT_LT(most_sideways_while_near, 0.03);
+  EXPECT_LT((m.T_world_palm(4.3).translation() - s.rest_position).norm(), 1e-12);
+  EXPECT_LT(velocity(m, 4.3 - 1e-3).norm(), 0.01);  // arrives at rest
 }
 
 }  // namespace

@@ -75,8 +75,12 @@ TEST(Converges, WithoutTheBranchGuideTheTurnedTopGraspStalls) {
 // The settling term hinged on the goal's position alone held the TCP 2-4 cm from the standoff with 60-75
 // degrees of wrist still to turn until the stall watch gave the grasp up (with the guide's stall rule
 // off: the rule, on, sends the arm to a configuration at the goal after 2 s and the banana is taken).
+// Measured with the oracle offering only what passes its checks each update (forget_after 1): keeping its
+// grasps (3, the default) the banana is taken even so (approach 6.78 s), the stall there partly the
+// target's flicker.
 TEST(Converges, WithTheSettlingHingeOnPositionAloneTheTurnedBananaStalls) {
   EpisodeConfig c = oracle();
+  c.oracle.forget_after = 1;
   c.pipeline.costs.goal_velocity.params.angle_radius_deg = 180;
   c.pipeline.branch_guide.stall_s = 60;  // the guide's stall rule, which rescues it too, off
   const EpisodeResult r = runEpisode(loadScenario(kScenes + "/scenarios/rotation_banana.yaml", kScenes), "mpc", 1, c);
@@ -86,27 +90,16 @@ TEST(Converges, WithTheSettlingHingeOnPositionAloneTheTurnedBananaStalls) {
 
 // Without the guide's stall rule the arm holds 70-78 degrees off the right cap's standoff until the timeout
 // (with no attempt on the native AVX-512 build; the portable build's other sampling makes one, late).
-TEST(Converges, WithoutTheStallRuleTheRightCapStalls) {
+// Measured with the oracle offering only the grasps that pass its checks in each update (forget_after 1);
+// keeping them through 2 or 7 failed updates (3, 8) it stalls the same way on the native build.
+TEST(Converges, WithoutTheStallRuleAndWithFlickeringGraspsTheRightCapStalls) {
   EpisodeConfig c = oracle();
   c.pipeline.branch_guide.stall_s = 60;
+  c.oracle.forget_after = 1;
   const EpisodeResult r = runEpisode(loadScenario(kScenes + "/scenarios/location_pepper_bottle_right_cap.yaml", kScenes), "mpc", 1, c);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.failure, "timeout");
   EXPECT_LE(r.grasp_attempts, 1);
-}
-
-// Much of that stall is the target flickering out of the oracle's grasp set: held through its dropouts
-// (task.grasp_hold_s), the right cap is taken without the stall rule (6.18 s approach on the native build).
-TEST(Converges, WithTheGraspHoldTheRightCapIsTakenWithoutTheStallRule) {
-#if !defined(__AVX512F__)
-  GTEST_SKIP() << "measured on the native AVX-512 build only (other lane widths sample other particles)";
-#endif
-  EpisodeConfig c = oracle();
-  c.pipeline.branch_guide.stall_s = 60;
-  c.pipeline.task.grasp_hold_s = 1.0;
-  const EpisodeResult r = runEpisode(loadScenario(kScenes + "/scenarios/location_pepper_bottle_right_cap.yaml", kScenes), "mpc", 1, c);
-  EXPECT_TRUE(r.success) << r.failure;
-  EXPECT_LT(r.approach_time_s, 15.0);
 }
 
 }  // namespace

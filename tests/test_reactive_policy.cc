@@ -17,9 +17,10 @@ struct Drive {
 };
 
 Drive drive(const MotionRequest& request, const MotionObstacles& obstacles, double seconds,
-            const Eigen::Vector3d& probe = Eigen::Vector3d::Zero(), const ReactiveConfig& config = {}) {
+            const Eigen::Vector3d& probe = Eigen::Vector3d::Zero(), const ReactiveConfig& config = {},
+            const Vec7& q_start = pandaHome()) {
   const KinematicChain chain = KinematicChain::fromUrdfFile(kScenes + "/panda/panda.urdf");
-  MockRobot robot(chain, pandaHome());
+  MockRobot robot(chain, q_start);
   robot.configure();
   robot.activate();
   ReactivePolicy policy(chain, config, pandaHome(), robot.period());
@@ -68,6 +69,31 @@ TEST(ReactivePolicy, StraightLineReachesTheGoalAtTheLineSpeedWithoutLeavingTheLi
   EXPECT_GT(r.time_to_reach, 0);
   std::printf("line 0.145 m: reached in %.2f s, max deviation %.2f mm, peak %.3f m/s\n", r.time_to_reach,
               1000 * r.max_deviation, r.max_speed);
+}
+
+// A Grasp line toward a pose this arm configuration cannot reach: the elbow (0.37 rad from its limit at
+// the start) would have to go past its limit. Left to the integrator's braking, the stopped elbow's share
+// of the motion went missing and the TCP ran off (0.5 m here; on the household towel's line, mpc seed 3,
+// oracle, 0.44 m/s sideways into the hand); with the joint locked out of the solve the TCP stops near the
+// line instead (measured: 72 mm off the line, 72 mm short of the goal).
+TEST(ReactivePolicy, StraightLineTowardAPoseBeyondTheElbowsLimitStopsInsteadOfRunningOff) {
+  const KinematicChain chain = KinematicChain::fromUrdfFile(kScenes + "/panda/panda.urdf");
+  Vec7 q_start;
+  q_start << 0.80, 1.49, -1.30, -0.44, -0.20, 1.20, 0.50;  // the towel's line start
+  const Pose start = chain.tipPose(q_start);
+  MotionRequest line;
+  line.kind = MotionRequest::Kind::kLine;
+  Pose goal = start;
+  goal.linear() = start.linear() * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  goal.translation() += 0.12 * goal.linear().col(2);  // along the grasp's approach axis
+  line.tcp_goals = {goal};
+  const Drive r = drive(line, {}, 4.0, Eigen::Vector3d::Zero(), ReactiveConfig{}, q_start);
+  EXPECT_EQ(r.rejected, 0);
+  EXPECT_LT(r.max_deviation, 0.1) << "stays near the line (0.52 m before)";
+  EXPECT_LT(r.final_position, 0.1);
+  EXPECT_LT(r.max_speed, ReactiveConfig{}.line_speed * 1.15);
+  std::printf("line beyond the elbow's limit: max deviation %.1f mm, stopped %.1f mm from the goal\n", 1000 * r.max_deviation,
+              1000 * r.final_position);
 }
 
 TEST(ReactivePolicy, PoseGoalIsReachedWithTheSpeedCapAndItsOrientation) {

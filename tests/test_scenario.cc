@@ -49,7 +49,7 @@ TEST(Scenario, ReadsEveryKey) {
       "description: all keys\nobject: mug\nholding: handle\nhand_position: [0.6, 0.1, 0.35]\n"
       "hand_rpy_deg: [0, 0, 10]\nrest_position: [1.0, -0.2, 0.3]\nrotate_deg: 45\nrotate_duration_s: 0.8\n"
       "approach: {start_s: 0.5, duration_s: 2.0}\ntremor_m: 0.003\npush: {distance_m: 0.02, duration_s: 0.4}\n"
-      "withdraw: {at_s: 4.0, duration_s: 1.5}\nretreat: {delay_s: 0.2, duration_s: 0.7}\nlet_go_at_s: 9\nseed: 7\n");
+      "withdraw: {at_s: 4.0, duration_s: 1.5}\nretreat: {delay_s: 0.2, duration_s: 0.7, aside_m: 0.03}\nlet_go_at_s: 9\nseed: 7\n");
   EXPECT_EQ(s.description, "all keys");
   EXPECT_EQ(s.holding, "handle");
   EXPECT_TRUE(s.location.empty());
@@ -67,6 +67,7 @@ TEST(Scenario, ReadsEveryKey) {
   EXPECT_EQ(s.withdraw_duration_s, 1.5);
   EXPECT_EQ(s.retreat_delay_s, 0.2);
   EXPECT_EQ(s.retreat_duration_s, 0.7);
+  EXPECT_EQ(s.retreat_aside_m, 0.03);
   ASSERT_TRUE(s.let_go_at_s.has_value());
   EXPECT_EQ(*s.let_go_at_s, 9.0);
   EXPECT_EQ(s.seed, 7u);
@@ -100,6 +101,7 @@ TEST(Scenario, MalformedFilesNameTheKeyAndTheReason) {
   EXPECT_EQ(errorOf("object: banana\nlocation: center\nrotate_deg: .nan\n").second, "expected a finite number, found '.nan'");
   EXPECT_EQ(errorOf("object: banana\nlocation: center\napproach: {duration: 2}\n").first, "approach.duration");
   EXPECT_EQ(errorOf("object: banana\nlocation: center\nwithdraw: {duration_s: 1}\n"), P("withdraw.at_s", "missing"));
+  EXPECT_EQ(errorOf("object: banana\nlocation: center\nretreat: {aside_m: -0.1}\n").first, "retreat.aside_m");
   EXPECT_EQ(errorOf("object: banana\nlocation: center\nhand_rpy_deg: [0, 0]\n").first, "hand_rpy_deg");
   EXPECT_EQ(errorOf("object: banana\nlocation: [center\n").first, "line 3");
   // A repeated key is refused, not read as its first value.

@@ -221,54 +221,6 @@ TEST(TaskStateMachine, TheSelectedGraspIsSmoothedWithinTheNoiseAndFollowedBeyond
   EXPECT_NEAR((rig.fsm->target()->T_base_grasp.translation() - Eigen::Vector3d(0.50, 0.03, 0.30)).norm(), 0, 1e-9);
 }
 
-// The selected grasp missing from an update (a filter's flicker) stays the target for grasp_hold_s after
-// it was last seen; without the hold the best of the rest replaces it at once.
-TEST(TaskStateMachine, ASelectedGraspMissingFromAnUpdateIsHeldForGraspHoldS) {
-  GraspCandidate a = graspAt({0.55, 0.0, 0.30}), b = graspAt({0.55, 0.30, 0.30});
-  b.id = 8;  // farther from home: chosen only without a
-  for (double hold : {0.0, 0.5}) {
-    Rig rig;
-    rig.config.grasp_hold_s = hold;
-    rig.fsm = std::make_unique<TaskStateMachine>(rig.config, rig.selector, rig.contact, rig.robot, pandaHome(), rig.q_place);
-    rig.fsm->onGrasps(0.0, {a, b});
-    ASSERT_TRUE(rig.fsm->target());
-    ASSERT_EQ(rig.fsm->target()->id, 7);
-    rig.fsm->onGrasps(0.2, {b});
-    EXPECT_EQ(rig.fsm->target()->id, hold > 0 ? 7 : 8) << "hold " << hold;
-    rig.fsm->onGrasps(0.4, {a, b});  // seen again; without the hold the selection now stays with b
-    EXPECT_EQ(rig.fsm->target()->id, hold > 0 ? 7 : 8) << "hold " << hold;
-    if (hold == 0) continue;
-    rig.fsm->onGrasps(0.6, {b});
-    rig.fsm->onGrasps(0.8, {b});
-    EXPECT_EQ(rig.fsm->target()->id, hold > 0 ? 7 : 8) << "0.4 s since it was seen";
-    rig.fsm->onGrasps(1.0, {b});
-    EXPECT_EQ(rig.fsm->target()->id, 8) << "0.6 s since it was seen";
-  }
-}
-
-// With the hold, an update without any grasp still runs the no-grasp clock, and a held target does not
-// start the approach.
-TEST(TaskStateMachine, AHeldGraspDoesNotStartTheApproachNorStopTheNoGraspClock) {
-  Rig rig;
-  rig.config.grasp_hold_s = 1.0;
-  rig.fsm = std::make_unique<TaskStateMachine>(rig.config, rig.selector, rig.contact, rig.robot, pandaHome(), rig.q_place);
-  rig.hand = Eigen::Vector3d(1.2, 0, 0.3);  // outside the workspace: grasps seen, no approach
-  rig.grasps = {graspAt({0.55, 0, 0.3})};
-  rig.run(1.0, [] { return false; });
-  ASSERT_TRUE(rig.fsm->target());
-  rig.hand = Eigen::Vector3d(0.6, 0, 0.3);
-  rig.grasps.clear();
-  rig.run(0.7, [] { return false; });  // updates 0.2-0.8 s after it was last seen
-  EXPECT_TRUE(rig.fsm->target()) << "held";
-  EXPECT_EQ(rig.fsm->state(), TaskState::kWait) << "not on a held grasp";
-  EXPECT_GT(rig.fsm->presentedWithoutGrasp(rig.state.time), 0.3);
-  rig.run(0.4, [] { return false; });
-  EXPECT_FALSE(rig.fsm->target()) << "dropped 1 s after it was last seen";
-  rig.grasps = {graspAt({0.55, 0, 0.3})};
-  rig.run(1.0, [&] { return rig.fsm->state() != TaskState::kWait; });
-  EXPECT_EQ(rig.fsm->state(), TaskState::kApproach) << "seen again";
-}
-
 TEST(TaskStateMachine, GivesUpOnAGraspItCannotApproachAndTakesAnother) {
   Rig rig;
   rig.hand = Eigen::Vector3d(0.6, 0.05, 0.22);

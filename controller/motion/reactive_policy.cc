@@ -6,6 +6,12 @@
 #include "controller/kinematics/resolved_rate.h"
 
 namespace handover {
+namespace {
+
+// A line's joint is locked when, at its velocity, it would be within the margin of a limit this soon.
+constexpr double kLimitLookahead_s = 0.1, kLimitMargin = 0.01;  // s, rad
+
+}  // namespace
 
 void fields(ConfigFields& f, ReactiveConfig& c) {
   f.field("k_position", c.k_position, 0, 100);
@@ -56,7 +62,8 @@ Vec7 ReactivePolicy::linkRepulsion(const Vec7& q, const HandObstacle& hand) cons
 
 void ReactivePolicy::reset(const RobotState& state) { integrator_.reset(state.q_d, state.dq_d, state.ddq_d); }
 
-Vec7 ReactivePolicy::towardPose(const Vec7& q, const Pose& goal, double speed_cap, const MotionObstacles* obstacles) const {
+Vec7 ReactivePolicy::towardPose(const Vec7& q, const Pose& goal, double speed_cap, const MotionObstacles* obstacles,
+                                bool line) const {
   const ReactiveConfig& c = config_;
   Pose T;
   Mat6x7 J;
@@ -81,9 +88,6 @@ Vec7 ReactivePolicy::towardPose(const Vec7& q, const Pose& goal, double speed_ca
     }
   }
 
-  const Eigen::Matrix<double, 6, 6> A = J * J.transpose() + c.damping * c.damping * Eigen::Matrix<double, 6, 6>::Identity();
-  const Eigen::Matrix<double, 7, 6> J_pinv = J.transpose() * A.ldlt().solve(Eigen::Matrix<double, 6, 6>::Identity());
-  const Vec7 primary = J_pinv * twist;
   // Null space: toward home, and away from joint limits (a push growing in the outer 10% of each range).
   const JointLimits& L = chain_.limits();
   Vec7 secondary = c.k_null * (q_home_ - q);
@@ -92,12 +96,32 @@ Vec7 ReactivePolicy::towardPose(const Vec7& q, const Pose& goal, double speed_ca
     if (q[i] > L.q_max[i] - margin) secondary[i] -= 2.0 * (q[i] - (L.q_max[i] - margin)) / margin;
     if (q[i] < L.q_min[i] + margin) secondary[i] += 2.0 * ((L.q_min[i] + margin) - q[i]) / margin;
   }
-  // The projector uses the (barely regularised) exact pseudo-inverse: the damped one would leak the
-  // null-space motion into the task and leave a steady-state error.
-  const Eigen::Matrix<double, 6, 6> A0 = J * J.transpose() + 1e-8 * Eigen::Matrix<double, 6, 6>::Identity();
-  const Eigen::Matrix<double, 7, 7> N =
-      Eigen::Matrix<double, 7, 7>::Identity() - J.transpose() * A0.ldlt().solve(J);
-  Vec7 dq = primary + N * secondary;
+  // On a line, a joint about to run into its limit is locked and the others solve the twist without it:
+  // left to the integrator's braking, the locked joint's share of the motion would go missing and the
+  // TCP run off the line (measured: 0.4 m/s sideways on the towel's line once the elbow stopped).
+  Mat6x7 Jf = J;
+  Vec7 dq;
+  for (int pass = 0; pass <= kDof; ++pass) {
+    const Vec7 primary = dampedLeastSquares(Jf, twist, c.damping);
+    // The projector uses the (barely regularised) exact pseudo-inverse: the damped one would leak the
+    // null-space motion into the task and leave a steady-state error. A locked joint's row of it is its
+    // own unit row, so zeroing its secondary keeps it still.
+    const Eigen::Matrix<double, 6, 6> A0 = Jf * Jf.transpose() + 1e-8 * Eigen::Matrix<double, 6, 6>::Identity();
+    const Eigen::Matrix<double, 7, 7> N = Eigen::Matrix<double, 7, 7>::Identity() - Jf.transpose() * A0.ldlt().solve(Jf);
+    dq = primary + N * secondary;
+    if (!line) break;
+    bool locked = false;
+    for (int i = 0; i < kDof; ++i) {
+      if (Jf.col(i).isZero()) continue;
+      const double ahead = q[i] + kLimitLookahead_s * dq[i];
+      if ((dq[i] > 0 && ahead > L.q_max[i] - kLimitMargin) || (dq[i] < 0 && ahead < L.q_min[i] + kLimitMargin)) {
+        Jf.col(i).setZero();
+        secondary[i] = 0;
+        locked = true;
+      }
+    }
+    if (!locked) break;
+  }
   if (obstacles && obstacles->hand && collision_) dq += linkRepulsion(q, *obstacles->hand);
   return dq;
 }
@@ -126,7 +150,7 @@ JointVelocities ReactivePolicy::update(const RobotState& /*state: it plans from 
       break;
     }
     case MotionRequest::Kind::kLine:
-      desired = request.tcp_goals.empty() ? Vec7::Zero() : towardPose(q, request.tcp_goals.front(), c.line_speed, nullptr);
+      desired = request.tcp_goals.empty() ? Vec7::Zero() : towardPose(q, request.tcp_goals.front(), c.line_speed, nullptr, true);
       break;
   }
   // One scale for all joints keeps the direction of motion.

@@ -7,8 +7,8 @@
 //    table top below `table_clearance`; with a collision model, every link sphere near the hand is
 //    pushed off it too (through its point Jacobian's transpose, as RMPflow's body-collision policies do);
 //  - joint velocities by damped least squares, a null-space pull toward home and away from joint limits;
-//  - a joint-space attractor for joint goals; a straight line (attractor without repulsion, `line_speed`)
-//    for kLine; a smooth stop for kHold.
+//  - a joint-space attractor for joint goals; a straight line (attractor without repulsion, `line_speed`,
+//    joints about to reach a limit locked out of the solve) for kLine; a smooth stop for kHold.
 // The desired joint velocity is tracked through a jerk-limited integrator, so commands are always
 // accepted by the robot.
 #include <vector>
@@ -48,7 +48,10 @@ class ReactivePolicy final : public MotionPolicy {
   JointVelocities update(const RobotState& state, const MotionRequest& request, const MotionObstacles& obstacles) override;
 
  private:
-  Vec7 towardPose(const Vec7& q, const Pose& goal, double speed_cap, const MotionObstacles* obstacles) const;
+  // `line`: joints about to reach a limit are locked out of the solve; otherwise the limits are left to the
+  // null-space push and the integrator's braking.
+  Vec7 towardPose(const Vec7& q, const Pose& goal, double speed_cap, const MotionObstacles* obstacles,
+                  bool line = false) const;
   Vec7 linkRepulsion(const Vec7& q, const HandObstacle& hand) const;
 
   const KinematicChain& chain_;

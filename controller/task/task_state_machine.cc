@@ -47,7 +47,6 @@ void fields(ConfigFields& f, TaskConfig& c) {
   f.field("missed_width", c.missed_width, 0, 0.08);
   f.field("grasp_smoothing", c.grasp_smoothing, 0, 0.99);
   f.field("grasp_smoothing_gate", c.grasp_smoothing_gate, 0, 1);
-  f.field("grasp_hold_s", c.grasp_hold_s, 0, 60);
   f.field("max_goal_set", c.max_goal_set, 1, 64);
   f.field("goal_set_separation", c.goal_set_separation, 0, 1);
   f.field("place_position", c.place_position, -2, 2);
@@ -128,17 +127,7 @@ void TaskStateMachine::onGrasps(double t, const std::vector<GraspCandidate>& all
     target_ = ranked_.empty() ? std::nullopt : std::optional<GraspCandidate>(ranked_.front());
   } else {
     const std::optional<GraspCandidate> previous = target_;
-    const bool missing = previous && config_.grasp_hold_s > 0 &&
-                         std::none_of(grasps.begin(), grasps.end(), [&](const GraspCandidate& g) { return g.id == previous->id; });
-    if (missing && target_seen_at_ >= 0 && t - target_seen_at_ <= config_.grasp_hold_s) {
-      target_unseen_ = true;  // keep it, and the selector's memory of it
-      if (!grasps.empty()) no_grasp_since_ = -1;
-      else if (no_grasp_since_ < 0) no_grasp_since_ = t;  // nothing seen: the no-grasp clock runs
-      return;
-    }
     target_ = selector_.select(grasps);
-    target_seen_at_ = target_ ? t : -1;
-    target_unseen_ = false;
     // Temporal consistency: the same grasp seen again is a new noisy estimate of one pose; filter it,
     // unless it has moved beyond the noise (averaging would leave the estimate behind a moving object).
     if (target_ && previous && previous->id == target_->id &&
@@ -156,18 +145,12 @@ void TaskStateMachine::onGrasps(double t, const std::vector<GraspCandidate>& all
   else if (no_grasp_since_ < 0) no_grasp_since_ = t;
 }
 
-void TaskStateMachine::dropTarget() {
-  target_.reset();
-  target_seen_at_ = -1;
-  target_unseen_ = false;
-}
-
 void TaskStateMachine::giveUpOnTarget(double t, const std::string& why) {
   if (state_ != TaskState::kApproach || !target_) return;
   for (const GraspCandidate& g : config_.goal_set ? ranked_ : std::vector<GraspCandidate>{*target_})
     avoided_.emplace_back(g.id, t + config_.avoid_grasp_s);
   log_ += std::to_string(t).substr(0, 6) + " gives up on grasp " + std::to_string(target_->id) + ": " + why + "\n";
-  dropTarget();
+  target_.reset();
   if (config_.goal_set) ranked_.clear();
   selector_.reset();
   best_approach_distance_ = 1e9;
@@ -197,7 +180,7 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
   switch (state_) {
     case TaskState::kWait:
       jointGoal(q_home_);
-      if (handPresented(t) && target_ && !target_unseen_) {
+      if (handPresented(t) && target_) {
         if (times_.approach_started < 0) times_.approach_started = t;
         enter(TaskState::kApproach, t);
       }
@@ -224,8 +207,7 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
       for (const GraspCandidate& g : goals) {
         const Pose standoff = standoffPose(g.T_base_grasp, config_.standoff_m);
         m.tcp_goals.push_back(standoff);
-        if (!reached_grasp && !target_unseen_ && reached(T, standoff, config_.standoff_position, config_.standoff_angle_deg))
-          reached_grasp = &g;
+        if (!reached_grasp && reached(T, standoff, config_.standoff_position, config_.standoff_angle_deg)) reached_grasp = &g;
       }
       // Stall watch: the nearest goal by position plus 0.2 m per rad.
       double nearest = 1e9;
@@ -278,7 +260,7 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
       if (stalled_clear || reached(T, standoff_pose_, config_.standoff_position, config_.standoff_angle_deg)) {
         if (gripper_.readOnce().width < config_.missed_width) {
           gripper_.move(config_.open_width, config_.close_speed);
-          dropTarget();
+          target_.reset();
           enter(TaskState::kApproach, t);
         } else {
           times_.retreat_done = t;

@@ -55,11 +55,6 @@ struct TaskConfig {
   double grasp_smoothing = 0.7;     // weight of the previous estimate when the selected grasp is seen again
   double grasp_smoothing_gate = 0.02;  // m (plus 0.043 m per rad): a grasp seen farther than this from its
                                        // estimate has moved (the hand carries it): taken as seen, not averaged
-  // The selected grasp missing from an update (its id not among the grasps: a filter's flicker) is kept
-  // as the target this long after it was last seen, not replaced by the best of the rest; Grasp does not
-  // start on it until it is seen again (0: replaced at once; README: 1 s measured, not the default). The
-  // goal set does not use it; longer than approach_stall_s, a held target's approach is given up first.
-  double grasp_hold_s = 0.0;
   bool goal_set = false;            // approach all standoffs at once (mpc-goalset)
   int max_goal_set = 8;
   // Goal-set grasps closer than this (m) to a better one are dropped: MPPI's weighted mean of particles
@@ -112,7 +107,6 @@ class TaskStateMachine {
   bool handPresented(double t) const;
   bool reached(const Pose& T, const Pose& goal, double position, double angle_deg) const;
   bool lineStalled(double t, double distance);
-  void dropTarget();  // no target, and no hold of one (grasp_hold_s)
 
   TaskConfig config_;
   GraspSelector& selector_;
@@ -132,8 +126,6 @@ class TaskStateMachine {
   double still_since_ = -1;
   std::vector<GraspCandidate> ranked_;          // latest usable grasps, best first
   std::optional<GraspCandidate> target_;        // the grasp being approached or executed
-  double target_seen_at_ = -1;                  // the last update that held target_'s id
-  bool target_unseen_ = false;                  // held through a dropout (grasp_hold_s)
   double no_grasp_since_ = -1;
   Pose grasp_pose_, standoff_pose_;             // frozen for the blocking Grasp
   Pose lift_pose_;                              // Drop: straight up from the end of the retreat

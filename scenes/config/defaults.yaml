@@ -27,6 +27,7 @@ oracle:
   hand_clearance: 0.015            # m between the open gripper and the hand
   table_clearance: 0.01            # m above the table top
   min_outward_approach: -0.2       # approach axis along the base-to-grasp direction at least this
+  forget_after: 3                  # updates a grasp once offered may fail the checks in a row (as the tracker's)
   sampling:                        # antipodal grasps on the object's primitives
     stroke_margin: 0.01            # m narrower than the open gripper
     depths: [0.02, 0.012]          # m the pads' middle goes past the surface
@@ -182,7 +183,6 @@ task:
   missed_width: 0.004              # m: fingers closer than this after closing mean a missed grasp
   grasp_smoothing: 0.7             # weight of the previous estimate of the selected grasp
   grasp_smoothing_gate: 0.02       # m (+0.043 per rad) beyond which the grasp has moved: taken as seen
-  grasp_hold_s: 0                  # s the selected grasp missing from an update stays the target (0: off)
   max_goal_set: 8
   goal_set_separation: 0.06        # m between goal-set grasps
   place_position: [0.3, -0.45, 0.3]   # TCP pointing down, base frame, m

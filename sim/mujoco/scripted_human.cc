@@ -47,7 +47,8 @@ void ScriptedHuman::letGo() {
   if (!holding()) return;
   world_.model()->eq_active[weld_] = 0;
   release_time_ = world_.time();
-  motion_.startRetreat(release_time_);
+  const mjtNum* tcp = world_.data()->site_xpos + 3 * tcp_site_;
+  motion_.startRetreat(release_time_, palmPose().translation() - Eigen::Vector3d(tcp[0], tcp[1], tcp[2]));
 }
 
 Pose ScriptedHuman::palmPose() const {

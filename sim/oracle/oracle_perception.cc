@@ -12,6 +12,7 @@ void fields(ConfigFields& f, OracleGraspConfig& c) {
   f.field("hand_clearance", c.hand_clearance, 0, 0.2);
   f.field("table_clearance", c.table_clearance, 0, 0.2);
   f.field("min_outward_approach", c.min_outward_approach, -1, 1);
+  f.field("forget_after", c.forget_after, 1, 1000);
   section(f, "sampling", c.sampling);
 }
 
@@ -21,7 +22,9 @@ OracleGraspSource::OracleGraspSource(HandoverWorld& world, const OracleGraspConf
       grasps_(sampleAntipodalGrasps(world.scenario().object, gripper_, config.sampling)),
       clearance_(config.limits(), gripper_),
       hand_(world.scenario().hand.posed(world.scenario().holdingWay().grip)),
-      rng_(seed) {}
+      rng_(seed) {
+  misses_.assign(grasps_.size(), -1);
+}
 
 std::vector<GraspCandidate> OracleGraspSource::generate(double /*t: the world's state is the present*/) {
   std::normal_distribution<double> n(0, 1);
@@ -34,7 +37,13 @@ std::vector<GraspCandidate> OracleGraspSource::generate(double /*t: the world's 
   std::vector<GraspCandidate> out;
   for (size_t i = 0; i < grasps_.size(); ++i) {
     const Pose T = T_object * grasps_[i].T_object_tcp;
-    if (clearance_.accepts(T, T_palm_world, hand_)) out.push_back({T, grasps_[i].score, static_cast<int>(i), grasps_[i].width});
+    int& misses = misses_[i];
+    if (clearance_.accepts(T, T_palm_world, hand_)) {
+      misses = 0;
+    } else if (misses >= 0 && ++misses >= config_.forget_after) {
+      misses = -1;
+    }
+    if (misses >= 0) out.push_back({T, grasps_[i].score, static_cast<int>(i), grasps_[i].width});
   }
   return out;
 }

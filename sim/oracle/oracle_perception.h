@@ -2,7 +2,9 @@
 // Perception from simulator truth, behind the same interfaces a camera pipeline implements:
 //  - OracleGraspSource: antipodal grasps on the object's true geometry, moved with its true pose plus
 //    seeded pose noise, without those where the open gripper would touch the human hand or the table, or
-//    that approach from behind the object;
+//    that approach from behind the object; a grasp once accepted stays offered until it has failed those
+//    checks `forget_after` updates in a row, as the camera's grasp tracker keeps a grasp until it has not
+//    fitted the cloud that often (the noise alone would make a grasp near a limit flicker in and out);
 //  - OracleHandTracker: the palm centre, wrist, elbow, middle fingertip and thumb tip with seeded noise
 //    (body tracking).
 #include <random>
@@ -27,6 +29,7 @@ struct OracleGraspConfig {
   // the approach axis's component along the horizontal direction from the robot base to the grasp must be
   // at least this (top-down grasps have 0).
   double min_outward_approach = -0.2;
+  int forget_after = 3;  // updates failing the checks (1: only what passes this update)
   GraspSamplingConfig sampling;
   OpenGripperLimits limits() const { return {hand_clearance, table_clearance, min_outward_approach}; }
 };
@@ -44,6 +47,7 @@ class OracleGraspSource final : public GraspSource {
   OracleGraspConfig config_;
   GripperGeometry gripper_;
   std::vector<ObjectGrasp> grasps_;
+  std::vector<int> misses_;  // per grasp: updates in a row it failed the checks since offered; -1: not offered
   OpenGripperClearance clearance_;
   PosedHand hand_;
   std::mt19937_64 rng_;

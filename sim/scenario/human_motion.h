@@ -22,7 +22,9 @@ class HumanMotion {
   // Triggers; each acts once, later calls are ignored.
   void startRotation(double t);
   void startPush(double t, const Eigen::Vector3d& direction_world);
-  void startRetreat(double t);  // after letting go: back to rest after the scenario's delay
+  // After letting go: back to rest after the scenario's delay. `away_from_robot` (horizontal, from the
+  // gripper toward the hand; zero: unknown) is where the hand also steps aside while it backs off.
+  void startRetreat(double t, const Eigen::Vector3d& away_from_robot = Eigen::Vector3d::Zero());
 
   bool rotationStarted() const { return rotation_start_ >= 0; }
   bool pushStarted() const { return push_start_ >= 0; }
@@ -37,9 +39,11 @@ class HumanMotion {
   const Scenario& s_;
   Eigen::Vector3d p_palm_object_;  // object origin in the palm frame
   Eigen::Vector3d axis_world_;     // the object's standing axis at the handover pose
+  Eigen::Vector3d toward_body_;    // horizontal, from the robot toward the human
   std::array<Eigen::Vector3d, 4> tremor_phase_;  // per frequency, per axis
   double rotation_start_ = -1, push_start_ = -1, retreat_start_ = -1;
   Eigen::Vector3d push_direction_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d back_off_ = Eigen::Vector3d::Zero();  // the retreat's first leg, from the handover pose
 };
 
 }  // namespace handover

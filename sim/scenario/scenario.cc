@@ -123,6 +123,7 @@ Scenario readScenario(const YamlReader& r, const std::string& scenes_dir) {
     t.read("delay_s", s.retreat_delay_s, 0, 10);
     t.read("duration_s", s.retreat_duration_s, 0.2, 10);
     t.read("clearance_m", s.retreat_clearance_m, 0, 0.3);
+    t.read("aside_m", s.retreat_aside_m, 0, 0.3);
     t.finish();
   }
   int seed = static_cast<int>(s.seed);

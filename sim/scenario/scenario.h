@@ -46,6 +46,7 @@ struct Scenario {
   double retreat_delay_s = 0.3;      // after letting go, the hand returns to rest
   double retreat_duration_s = 1.0;
   double retreat_clearance_m = 0.08;  // backed off along the palm normal before heading to rest
+  double retreat_aside_m = 0.05;      // and meanwhile aside, horizontally away from the gripper
   double release_contact_s = 0.1;    // both fingers on the object this long, then the human lets go
   uint64_t seed = 1;
 
