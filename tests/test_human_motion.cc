@@ -102,6 +102,11 @@ TEST(HumanMotion, PushWithdrawAndRetreat) {
   const Eigen::Vector3d aside = a.T_world_palm(3.6).translation() - s2.hand_position;
   EXPECT_TRUE(aside.isApprox(-0.08 * s2.R_world_palm.col(2) + Eigen::Vector3d(0, -0.05, 0), 1e-9)) << aside.transpose();
   EXPECT_LT((a.T_world_palm(4.3).translation() - s2.rest_position).norm(), 1e-12);
+  // Letting go while a scripted withdrawal is under way does not move the hand onto another path.
+  HumanMotion w(s);
+  const Eigen::Vector3d before = w.T_world_palm(5.5).translation();
+  w.startRetreat(5.4, Eigen::Vector3d(0, -1, 0));
+  EXPECT_LT((w.T_world_palm(5.5).translation() - before).norm(), 1e-12);
 }
 
 // From the left place the rest pose is 0.5 m back toward the body and 0.5 m to the side; leaving on the

@@ -50,6 +50,7 @@ void HumanMotion::startPush(double t, const Eigen::Vector3d& direction_world) {
 void HumanMotion::startRetreat(double t, const Eigen::Vector3d& away_from_robot) {
   if (retreat_start_ >= 0) return;
   retreat_start_ = t + s_.retreat_delay_s;
+  if (s_.withdraw_at_s && t >= *s_.withdraw_at_s) return;  // already leaving on the withdrawal's path
   Eigen::Vector3d aside(away_from_robot.x(), away_from_robot.y(), 0);
   aside = aside.norm() > 1e-9 ? aside.normalized() : Eigen::Vector3d::Zero();
   back_off_ = -s_.R_world_palm.col(2) * s_.retreat_clearance_m + aside * s_.retreat_aside_m;
