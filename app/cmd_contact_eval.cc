@@ -20,6 +20,7 @@ Command addContactEval(CLI::App& app) {
     std::string out, model;
     double probability = 0.5;
     int consecutive = ContactConfig{}.learned_consecutive;
+    double blank_s = ContactConfig{}.learned_blank_s;
     bool windows = false;
   };
   auto o = std::make_shared<Options>();
@@ -38,6 +39,9 @@ Command addContactEval(CLI::App& app) {
   c->add_option("--consecutive", o->consecutive, "the learned detector fires after this many evaluations in a row at the probability (contact.learned_consecutive)")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
+  c->add_option("--blank", o->blank_s, "seconds after the reset in which the learned detector's evaluations do not count (contact.learned_blank_s)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 5.0));
   c->add_flag("--windows", o->windows, "also write DIR/windows.csv: every window's trial, time from the reset, label, the "
                                        "threshold detector's output and the 100 signals");
   addContactArrivalOptions(*c, o->data);
@@ -55,9 +59,9 @@ Command addContactEval(CLI::App& app) {
     const CollisionModel collision = CollisionModel::fromYamlFile(collisionSpheresPath(scenes), chain);
     const ContactDataset data = makeContactDataset(d, chain, collision, scenarios);
     const std::vector<double> p = contactProbabilities(net, data);
-    const nlohmann::json metrics = contactEvaluation(data, p, o->probability, o->consecutive);
+    const nlohmann::json metrics = contactEvaluation(data, p, o->probability, o->consecutive, o->blank_s);
     std::vector<std::pair<fs::path, std::string>> files{{fs::path(o->out) / "predictions.csv", contactPredictionsCsv(data, p)},
-                                                        {fs::path(o->out) / "trials.csv", contactTrialsCsv(data, p, o->probability, o->consecutive)},
+                                                        {fs::path(o->out) / "trials.csv", contactTrialsCsv(data, p, o->probability, o->consecutive, o->blank_s)},
                                                         {fs::path(o->out) / "metrics.json", metrics.dump(2) + "\n"}};
     if (o->windows) files.push_back({fs::path(o->out) / "windows.csv", contactDatasetCsv(data)});
     writeWholeSet(files);

@@ -275,6 +275,40 @@ TEST(LearnedContact, WithConsecutiveFiresOnlyAfterThatManyEvaluationsInARow) {
   EXPECT_TRUE(detector.update(s));
 }
 
+// Blanking (contact.learned_blank_s): the evaluations in the first blank_s after a reset do not count,
+// so the start of the Grasp state's line, where the arm's deceleration from its approach read as contact
+// (README), cannot close the gripper; later ones count as before.
+TEST(LearnedContact, EvaluationsInsideTheBlankAfterAResetDoNotCount) {
+  std::vector<TemporalConvNet::Layer> layers;
+  Matrix W = Matrix::Zero(1, kContactSignals);
+  W(0, 16) = 2;
+  layers.push_back({1, W, Vector::Constant(1, -10 + 100)});
+  TemporalConvNet::Layer pick{5, Matrix::Zero(1, 5), Vector::Constant(1, -100)};
+  pick.W(0, 4) = 1;
+  layers.push_back(pick);
+  const TemporalConvNet net("contact", 5, 0.01, layers, Vector::Zero(kContactSignals), Vector::Ones(kContactSignals));
+  // The force is above the net's 5 N from the reset at 1.0 s on; returns the first firing time.
+  auto firstFiring = [&](double blank_s, int consecutive) {
+    LearnedContact detector(net, 0.5, consecutive, blank_s);
+    RobotState s;
+    for (int k = 0; k < 1000; ++k) {  // 1 s before the reset, fed as the window keeps its past
+      s.time = 0.001 * k;
+      s.O_F_ext_hat_K[2] = 8.0;
+      detector.update(s);
+    }
+    s.time = 1.0;
+    detector.reset(s);
+    for (int k = 1000; k < 2000; ++k) {
+      s.time = 0.001 * k;
+      if (detector.update(s)) return s.time;
+    }
+    return -1.0;
+  };
+  EXPECT_NEAR(firstFiring(0, 1), 1.0, 1e-9) << "a full window at the reset";
+  EXPECT_NEAR(firstFiring(0.2, 1), 1.2, 1e-9) << "the first evaluation at the blank's end";
+  EXPECT_NEAR(firstFiring(0.2, 3), 1.22, 1e-9) << "then three in a row";
+}
+
 TEST(ContactMetrics, AurocCountsAndLatency) {
   EXPECT_DOUBLE_EQ(auroc({false, false, true, true}, {0.1, 0.2, 0.8, 0.9}), 1.0);
   EXPECT_DOUBLE_EQ(auroc({false, false, true, true}, {0.9, 0.8, 0.2, 0.1}), 0.0);
@@ -344,6 +378,21 @@ TEST(ContactEvaluation, TimesTheLearnedFiringAsTheDetectorWithConsecutive) {
   EXPECT_EQ(fired(3), (std::vector<double>{0.05, 0.02})) << "trial 1 does not continue trial 0's run";
   EXPECT_EQ(fired(4), (std::vector<double>{-1.0, -1.0}));
   EXPECT_EQ(contactEvaluation(data, p, 0.5, 3)["fire_consecutive"], 3);
+  // With a blank of 15 ms after the reset the windows before it do not count (against 0.01 and 0.0 above).
+  std::istringstream blanked(contactTrialsCsv(data, p, 0.5, 1, 0.015));
+  std::string header, row0, row1;
+  std::getline(blanked, header);
+  std::getline(blanked, row0);
+  std::getline(blanked, row1);
+  auto fifth = [](const std::string& line) {
+    std::stringstream row(line);
+    std::string field;
+    for (int f = 0; f < 5; ++f) std::getline(row, field, ',');
+    return std::stod(field);
+  };
+  EXPECT_DOUBLE_EQ(fifth(row0), 0.03) << "0.01 blanked, 0.02 below";
+  EXPECT_DOUBLE_EQ(fifth(row1), 0.02) << "0.0 and 0.01 blanked";
+  EXPECT_EQ(contactEvaluation(data, p, 0.5, 1, 0.015)["blank_s"], 0.015);
   EXPECT_THROW(contactTrialsCsv(data, p, 0.5, 0), std::invalid_argument);
 }
 

@@ -182,6 +182,45 @@ TEST(TaskStateMachine, ContactClosesTheGripperEarly) {
   EXPECT_GT((rig.state.O_T_EE.translation() - g.T_base_grasp.translation()).norm(), 0.05) << "closed before the grasp pose";
 }
 
+// A grasp at the edge of the arm's reach: the standoff is reachable, the grasp is not, and the line stalls
+// short of it with nothing touched. Closing there would grab at whatever is beside the gripper (the
+// human's fingers, measured in a vision episode); with stall_back_out_m the arm backs out with the gripper
+// open and passes that grasp over.
+TEST(TaskStateMachine, ALineThatStallsFarShortOfTheGraspBacksOutWithoutClosing) {
+  for (const double back_out : {0.0, 0.03}) {
+    Rig rig;
+    rig.config.stall_back_out_m = back_out;
+    rig.fsm = std::make_unique<TaskStateMachine>(rig.config, rig.selector, rig.contact, rig.robot, pandaHome(), rig.q_place);
+    rig.robot.setObjectWidth(-1);
+    rig.hand = Eigen::Vector3d(0.75, 0.0, 0.35);
+    GraspCandidate g = graspAt({0.98, 0.0, 0.40});
+    g.T_base_grasp.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // approach along +x
+    rig.grasps = {g};
+    double closest = 1e9;
+    bool closed = false;
+    rig.run(20, [&] {
+      if (rig.fsm->state() == TaskState::kGraspForward)
+        closest = std::min(closest, (rig.state.O_T_EE.translation() - g.T_base_grasp.translation()).norm());
+      closed = closed || rig.fsm->state() == TaskState::kGraspClose;
+      return rig.fsm->graspAttempts() == 1 && rig.fsm->state() == TaskState::kApproach;
+    });
+    ASSERT_EQ(rig.fsm->graspAttempts(), 1) << rig.fsm->log();
+    EXPECT_GT(closest, 0.03) << "the line cannot reach this grasp";
+    if (back_out > 0) {
+      EXPECT_FALSE(closed) << rig.fsm->log();
+      EXPECT_NE(rig.fsm->log().find("cm short of grasp 7: backs out"), std::string::npos) << rig.fsm->log();
+      EXPECT_EQ(rig.fsm->state(), TaskState::kApproach);
+      EXPECT_GT(rig.robot.readOnce().width, 0.07) << "the gripper stayed open";
+      rig.run(0.3, [] { return false; });
+      EXPECT_FALSE(rig.fsm->target().has_value()) << "that grasp is passed over (avoid_grasp_s)";
+    } else {
+      EXPECT_TRUE(closed);
+      EXPECT_NE(rig.fsm->log().find("closes: line stalled"), std::string::npos) << rig.fsm->log();
+    }
+    std::printf("stall_back_out_m %.2f: line stopped %.1f cm short\n%s", back_out, 100 * closest, rig.fsm->log().c_str());
+  }
+}
+
 TEST(TaskStateMachine, GoesBackToWaitWhenTheHandLeaves) {
   Rig rig;
   rig.hand = Eigen::Vector3d(0.6, 0.05, 0.22);

@@ -189,10 +189,10 @@ int trainReachability(const ReachabilityOptions& o) {
 
 
 struct ContactOptions {
-  ContactOptions() { data.samples = 40000; }
+  ContactOptions() { data.samples = 160000; }
   std::string out;
   ContactDatasetOptions data;
-  int validation_samples = 10000, test_samples = 40000;
+  int validation_samples = 20000, test_samples = 40000;
   std::vector<std::string> variants = {"paper", "small"};
   int stride = 4;  // training and validation windows 40 ms apart: four times the trials; the test set has them all
   std::uint64_t test_seed = 1000;  // `handover contact-eval`'s default: the same held-out set
@@ -307,10 +307,10 @@ int trainContact(const ContactOptions& o) {
     sizes.push_back(net.weightCount());
     const nlohmann::json& t = m["test"];
     auto num = [](const nlohmann::json& j) { return j.is_number() ? j.get<double>() : NAN; };
-    std::fprintf(stderr, "contact %s: validation AUROC %.4f; test AUROC %.4f, F1 %.3f, accuracy %.3f (all-negative %.3f); latency median %s ms (threshold %s); %.0f s\n",
+    std::fprintf(stderr, "contact %s: validation AUROC %.4f; test AUROC %.4f, F1 %.3f, accuracy %.3f (all-negative %.3f); latency median %.0f ms (threshold %.0f); %.0f s\n",
                  v.name.c_str(), validation_auroc.back(), num(t["windows"]["auroc"]), num(t["windows"]["at_fire_probability"]["f1"]),
                  num(t["windows"]["at_fire_probability"]["accuracy"]), num(t["windows"]["at_fire_probability"]["all_negative_accuracy"]),
-                 t["latency"]["learned"]["median_ms"].dump().c_str(), t["latency"]["threshold"]["median_ms"].dump().c_str(), train_s);
+                 num(t["latency"]["learned"]["median_ms"]), num(t["latency"]["threshold"]["median_ms"]), train_s);
     metrics[v.name] = m;
   }
   // Shipped: the smallest network within 0.005 of the best validation AUROC (fixed before any test

@@ -25,8 +25,9 @@ nlohmann::json latencyJson(const LatencySummary& s) {
 }
 
 // The learned detector's first firing per trial, s from the reset (-1: never): its `consecutive`-th armed
-// window in a row at or above `fire`.
-std::map<int, double> learnedFirings(const ContactDataset& data, const std::vector<double>& p, double fire, int consecutive) {
+// window in a row at or above `fire`, from `blank_s` after the reset on.
+std::map<int, double> learnedFirings(const ContactDataset& data, const std::vector<double>& p, double fire, int consecutive,
+                                     double blank_s) {
   if (consecutive < 1) throw std::invalid_argument("contact evaluation: consecutive must be at least 1");
   std::map<int, double> first;
   int run = 0, trial = -1;
@@ -35,7 +36,7 @@ std::map<int, double> learnedFirings(const ContactDataset& data, const std::vect
     if (s.trial != trial) run = 0;
     trial = s.trial;
     double& fired = first.emplace(s.trial, -1.0).first->second;
-    run = s.armed && p[i] >= fire ? run + 1 : 0;
+    run = s.armed && s.time >= blank_s && p[i] >= fire ? run + 1 : 0;
     if (run >= consecutive && fired < 0) fired = s.time;
   }
   return first;
@@ -64,7 +65,8 @@ std::vector<double> contactProbabilities(const TemporalConvNet& net, const Conta
   return p;
 }
 
-nlohmann::json contactEvaluation(const ContactDataset& data, const std::vector<double>& p, double fire, int consecutive) {
+nlohmann::json contactEvaluation(const ContactDataset& data, const std::vector<double>& p, double fire, int consecutive,
+                                 double blank_s) {
   std::vector<bool> labels, armed_labels, armed_threshold_labels;
   std::vector<double> armed_p, armed_threshold;
   for (size_t i = 0; i < data.samples.size(); ++i) {
@@ -80,12 +82,13 @@ nlohmann::json contactEvaluation(const ContactDataset& data, const std::vector<d
   nlohmann::json j;
   j["fire_probability"] = fire;
   j["fire_consecutive"] = consecutive;
+  j["blank_s"] = blank_s;
   j["trials"] = data.trials.size();
   j["windows"] = {{"auroc", num(auroc(labels, p))}, {"at_fire_probability", countsJson(countAt(labels, p, fire))}};
   j["armed_windows"] = {{"auroc", num(auroc(armed_labels, armed_p))},
                         {"at_fire_probability", countsJson(countAt(armed_labels, armed_p, fire))},
                         {"threshold_detector", countsJson(countAt(armed_labels, armed_threshold, 0.5))}};
-  const std::map<int, double> learned = learnedFirings(data, p, fire, consecutive);
+  const std::map<int, double> learned = learnedFirings(data, p, fire, consecutive, blank_s);
   std::vector<TrialFiring> ours, theirs;
   for (const ContactTrial& t : data.trials) {
     if (t.contact_at_reset) continue;  // touching already: no onset to time
@@ -105,8 +108,8 @@ std::string contactPredictionsCsv(const ContactDataset& data, const std::vector<
   return out.str();
 }
 
-std::string contactTrialsCsv(const ContactDataset& data, const std::vector<double>& p, double fire, int consecutive) {
-  const std::map<int, double> learned = learnedFirings(data, p, fire, consecutive);
+std::string contactTrialsCsv(const ContactDataset& data, const std::vector<double>& p, double fire, int consecutive, double blank_s) {
+  const std::map<int, double> learned = learnedFirings(data, p, fire, consecutive, blank_s);
   std::ostringstream out;
   out.precision(6);
   out << "trial,scenario,onset_s,contact_at_reset,learned_fired_s,threshold_fired_s,line_speed,depth,push,pull,back_out,off_centre,moving_start,arrival\n";

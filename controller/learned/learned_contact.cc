@@ -15,8 +15,9 @@ TemporalConvNet LearnedContact::loadNet(const std::string& path) {
   return net;
 }
 
-LearnedContact::LearnedContact(TemporalConvNet net, double probability, int consecutive)
+LearnedContact::LearnedContact(TemporalConvNet net, double probability, int consecutive, double blank_s)
     : net_(std::move(net)), window_(net_.window(), net_.period()), threshold_(probability), consecutive_(consecutive),
+      blank_s_(blank_s),
       x_(net_.window() * kContactSignals, 1) {
   if (consecutive < 1) throw std::invalid_argument("LearnedContact: consecutive must be at least 1");
 }
@@ -27,7 +28,7 @@ bool LearnedContact::update(const RobotState& state) {
       window_.copyTo(x_.data());
       net_.forward(x_, logit_, work_);
       probability_ = 1 / (1 + std::exp(-double(logit_[0])));
-      above_ = probability_ >= threshold_ ? above_ + 1 : 0;
+      above_ = probability_ >= threshold_ && state.time >= armed_at_ ? above_ + 1 : 0;
     } else {
       probability_ = 0;
       above_ = 0;

@@ -17,10 +17,13 @@ class LearnedContact final : public ContactDetector {
  public:
   // InputError naming the file for a missing, malformed, truncated or wrong-shaped model (20 signals).
   static TemporalConvNet loadNet(const std::string& path);
-  LearnedContact(TemporalConvNet net, double probability, int consecutive = 1);
+  LearnedContact(TemporalConvNet net, double probability, int consecutive = 1, double blank_s = 0);
 
   // The window is kept: the signals before the line are as much the past as any (a gap clears it).
-  void reset(const RobotState&) override { above_ = 0; }
+  void reset(const RobotState& state) override {
+    above_ = 0;
+    armed_at_ = state.time + blank_s_;
+  }
   bool update(const RobotState& state) override;
   double lastProbability() const { return probability_; }
 
@@ -29,6 +32,8 @@ class LearnedContact final : public ContactDetector {
   ContactWindow window_;
   double threshold_;
   int consecutive_;
+  double blank_s_;
+  double armed_at_ = -1e9;
   int above_ = 0;  // evaluations in a row at or above threshold_ (it fires from consecutive_ on)
   double probability_ = 0;
   TemporalConvNet::Matrix x_;

@@ -30,7 +30,7 @@ std::unique_ptr<ReachabilityModel> makeReachability(const GraspSelectionConfig& 
 std::unique_ptr<ContactDetector> makeContactDetector(const ContactConfig& c) {
   if (c.detector == "learned")
     return std::make_unique<LearnedContact>(LearnedContact::loadNet(shippedContactModel(scenesDir())), c.probability,
-                                            c.learned_consecutive);
+                                            c.learned_consecutive, c.learned_blank_s);
   return std::make_unique<ForceThresholdContact>(c.threshold);
 }
 

@@ -29,16 +29,18 @@ inline void fields(ConfigFields& f, ForceThresholdConfig& c) {
 
 // The `contact` section: which detector the Grasp state closes on, and each one's parameters.
 struct ContactConfig {
-  std::string detector = "threshold";  // or learned (the paper's net: scenes/models/contact.tcn, `handover train contact`)
+  std::string detector = "learned";    // the paper's net (scenes/models/contact.tcn, `handover train contact`), or threshold
   ForceThresholdConfig threshold;
   double probability = 0.5;            // learned: fires at this contact probability ...
   int learned_consecutive = 3;         // ... in this many evaluations in a row (one every net period; README)
+  double learned_blank_s = 0.2;        // ... none counted in this long after the reset (the line's start; README)
 };
 inline void fields(ConfigFields& f, ContactConfig& c) {
   f.field("detector", c.detector, {"threshold", "learned"});
   fields(f, c.threshold);
   f.field("probability", c.probability, 0.01, 0.99);
   f.field("learned_consecutive", c.learned_consecutive, 1, 100);
+  f.field("learned_blank_s", c.learned_blank_s, 0, 5);
 }
 
 class ForceThresholdContact final : public ContactDetector {

@@ -42,6 +42,7 @@ void fields(ConfigFields& f, TaskConfig& c) {
   f.field("close_force", c.close_force, 1, 100);
   f.field("hold_after_close_s", c.hold_after_close_s, 0, 5);
   f.field("stall_s", c.stall_s, 0.1, 10);
+  f.field("stall_back_out_m", c.stall_back_out_m, 0, 1);
   f.field("approach_stall_s", c.approach_stall_s, 0.1, 60);
   f.field("avoid_grasp_s", c.avoid_grasp_s, 0, 60);
   f.field("missed_width", c.missed_width, 0, 0.08);
@@ -232,10 +233,24 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
       break;
     }
 
-    case TaskState::kGraspForward:
+    case TaskState::kGraspForward: {
       line(grasp_pose_);
-      if (contact_.update(robot) || reached(T, grasp_pose_, config_.grasp_position, config_.grasp_angle_deg) ||
-          lineStalled(t, (T.translation() - grasp_pose_.translation()).norm())) {
+      const double short_of = (T.translation() - grasp_pose_.translation()).norm();
+      const bool contact = contact_.update(robot);
+      const bool at_grasp = reached(T, grasp_pose_, config_.grasp_position, config_.grasp_angle_deg);
+      const bool stalled = lineStalled(t, short_of);
+      if (!contact && !at_grasp && stalled && config_.stall_back_out_m > 0 && short_of > config_.stall_back_out_m) {
+        log_ += std::to_string(t).substr(0, 6) + " line stalled " + std::to_string(100 * short_of).substr(0, 4) +
+                " cm short of grasp " + std::to_string(target_ ? target_->id : -1) + ": backs out\n";
+        if (target_) avoided_.emplace_back(target_->id, t + config_.avoid_grasp_s);
+        backing_out_ = true;
+        enter(TaskState::kGraspRetreat, t);
+        break;
+      }
+      if (contact || at_grasp || stalled) {
+        log_ += std::to_string(t).substr(0, 6) + " closes: " +
+                (contact ? std::string("contact") : at_grasp ? std::string("at the grasp") : "line stalled") + ", " +
+                std::to_string(100 * short_of).substr(0, 4) + " cm short\n";
         gripper_.grasp(0.0, config_.close_speed, config_.close_force, 0.0, config_.open_width);
         times_.closing_started = t;
         closed_at_ = -1;
@@ -243,6 +258,7 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
         m.kind = MotionRequest::Kind::kHold;
       }
       break;
+    }
 
     case TaskState::kGraspClose:
       if (gripper_.readOnce().busy) {
@@ -258,8 +274,9 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
       const bool stalled_clear = lineStalled(t, (T.translation() - standoff_pose_.translation()).norm()) &&
                                  (T.translation() - grasp_pose_.translation()).norm() > 0.05;
       if (stalled_clear || reached(T, standoff_pose_, config_.standoff_position, config_.standoff_angle_deg)) {
-        if (gripper_.readOnce().width < config_.missed_width) {
-          gripper_.move(config_.open_width, config_.close_speed);
+        if (backing_out_ || gripper_.readOnce().width < config_.missed_width) {
+          if (!backing_out_) gripper_.move(config_.open_width, config_.close_speed);
+          backing_out_ = false;
           target_.reset();
           enter(TaskState::kApproach, t);
         } else {

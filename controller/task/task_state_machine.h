@@ -51,6 +51,11 @@ struct TaskConfig {
   double avoid_grasp_s = 5.0;       // long gives up on that grasp, which is then passed over for this long
   double stall_s = 1.0;             // a straight line that gains less than 1 mm in this long has stalled:
                                     // going in, close there; coming back, done if 5 cm clear of the grasp
+  // Going in, a stall farther than this from the grasp with no contact detected backs out without closing
+  // and gives that grasp up (the line cannot reach it: a joint at its limit, measured; closing there
+  // grabs at whatever is beside the gripper, the human's fingers in a vision episode; README). 0: close
+  // wherever the line stalls. Closes 4.4 cm short still held the pepper bottle by its cap.
+  double stall_back_out_m = 0.06;
   double missed_width = 0.004;      // m
   double grasp_smoothing = 0.7;     // weight of the previous estimate when the selected grasp is seen again
   double grasp_smoothing_gate = 0.02;  // m (plus 0.043 m per rad): a grasp seen farther than this from its
@@ -127,6 +132,7 @@ class TaskStateMachine {
   std::vector<GraspCandidate> ranked_;          // latest usable grasps, best first
   std::optional<GraspCandidate> target_;        // the grasp being approached or executed
   double no_grasp_since_ = -1;
+  bool backing_out_ = false;  // GraspRetreat without having closed: Approach again at the standoff
   Pose grasp_pose_, standoff_pose_;             // frozen for the blocking Grasp
   Pose lift_pose_;                              // Drop: straight up from the end of the retreat
   double best_line_distance_ = 0, line_progress_at_ = 0;  // the straight line's stall watch

@@ -178,6 +178,7 @@ task:
   close_force: 40                  # N
   hold_after_close_s: 0.1          # s held still after the grasp ends (the human lets go 0.1 s after both fingers touch)
   stall_s: 1                       # a straight line that gains less than 1 mm in this long has stalled
+  stall_back_out_m: 0.06           # m: going in, stalled farther than this from the grasp with no contact: back out open
   approach_stall_s: 2.5            # an approach that gets no closer this long gives up on its grasp ...
   avoid_grasp_s: 5                 # ... which is passed over this long
   missed_width: 0.004              # m: fingers closer than this after closing mean a missed grasp
@@ -245,12 +246,13 @@ rmpflow:
 
 # Contact detection in Grasp: closes the gripper before the grasp pose is reached.
 contact:
-  detector: threshold              # threshold (a change of the wrist force since the forward line started) or
-                                   # learned (the paper's net on the last 5 samples: scenes/models/contact.tcn)
+  detector: learned                # learned (the paper's net on the last 5 samples: scenes/models/contact.tcn) or
+                                   # threshold (a change of the wrist force since the forward line started)
   force_threshold_n: 4
   consecutive: 5                   # periods above the threshold before it fires
   probability: 0.5                 # learned: fires at this contact probability
   learned_consecutive: 3           # learned: ... in this many evaluations in a row (one per net period, 10 ms)
+  learned_blank_s: 0.2             # learned: none counted in this long after the line's start (README)
 
 # The obstacle model built from perception: the tracked hand as a sphere on the palm centre and capsules
 # on the tracked joints (0: that part left out).
