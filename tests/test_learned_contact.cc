@@ -228,8 +228,9 @@ TEST(LearnedContact, FiresOnAFullWindowWhoseProbabilityReachesTheThreshold) {
   EXPECT_GT(detector.lastProbability(), 0.99);
 }
 
-// The same net under a guard of 3 evaluations in a row: one evaluation every 10 ms of the 1 kHz samples.
-TEST(LearnedContact, WithConsecutiveFiresOnlyAfterThatManyEvaluationsInARow) {
+// logit = 2 (fz - 5) of the newest step: contact above 5 N along z (the first layer's bias keeps the
+// ReLU from clipping negative logits, the last layer removes it).
+TemporalConvNet wristForceNet() {
   std::vector<TemporalConvNet::Layer> layers;
   Matrix W = Matrix::Zero(1, kContactSignals);
   W(0, 16) = 2;
@@ -237,7 +238,12 @@ TEST(LearnedContact, WithConsecutiveFiresOnlyAfterThatManyEvaluationsInARow) {
   TemporalConvNet::Layer pick{5, Matrix::Zero(1, 5), Vector::Constant(1, -100)};
   pick.W(0, 4) = 1;
   layers.push_back(pick);
-  const TemporalConvNet net("contact", 5, 0.01, layers, Vector::Zero(kContactSignals), Vector::Ones(kContactSignals));
+  return TemporalConvNet("contact", 5, 0.01, layers, Vector::Zero(kContactSignals), Vector::Ones(kContactSignals));
+}
+
+// The same net under a guard of 3 evaluations in a row: one evaluation every 10 ms of the 1 kHz samples.
+TEST(LearnedContact, WithConsecutiveFiresOnlyAfterThatManyEvaluationsInARow) {
+  const TemporalConvNet net = wristForceNet();
   EXPECT_THROW(LearnedContact(net, 0.5, 0), std::invalid_argument);
   // force(k): the wrist force at sample k; returns the first sample the detector fires at (-1: never).
   auto firstFiring = [&](int consecutive, auto force) {
@@ -279,14 +285,7 @@ TEST(LearnedContact, WithConsecutiveFiresOnlyAfterThatManyEvaluationsInARow) {
 // so the start of the Grasp state's line, where the arm's deceleration from its approach read as contact
 // (README), cannot close the gripper; later ones count as before.
 TEST(LearnedContact, EvaluationsInsideTheBlankAfterAResetDoNotCount) {
-  std::vector<TemporalConvNet::Layer> layers;
-  Matrix W = Matrix::Zero(1, kContactSignals);
-  W(0, 16) = 2;
-  layers.push_back({1, W, Vector::Constant(1, -10 + 100)});
-  TemporalConvNet::Layer pick{5, Matrix::Zero(1, 5), Vector::Constant(1, -100)};
-  pick.W(0, 4) = 1;
-  layers.push_back(pick);
-  const TemporalConvNet net("contact", 5, 0.01, layers, Vector::Zero(kContactSignals), Vector::Ones(kContactSignals));
+  const TemporalConvNet net = wristForceNet();
   // The force is above the net's 5 N from the reset at 1.0 s on; returns the first firing time.
   auto firstFiring = [&](double blank_s, int consecutive) {
     LearnedContact detector(net, 0.5, consecutive, blank_s);
