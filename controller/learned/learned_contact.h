@@ -2,8 +2,9 @@
 // The paper's learned contact detector: its temporal conv net on the window of the robot's last samples
 // (contact_window.h), run on every new sample; fires while the contact probability is at least the
 // configured one in `consecutive` evaluations in a row (the threshold detector's guard against a single
-// spike, counted in net periods). It needs a full window after being fed again (the Grasp state feeds it
-// only on its line).
+// spike, counted in net periods), none of them in the first `blank_s` after a reset (the Grasp line's
+// start, where the arm's deceleration from its approach read as contact: README). It needs a full window
+// after being fed again (the Grasp state feeds it only on its line).
 #include <string>
 #include <vector>
 
