@@ -8,6 +8,7 @@
 namespace handover {
 namespace {
 constexpr double kDegToRad = 3.14159265358979323846 / 180;
+std::string centimetres(double m) { return std::to_string(100 * m).substr(0, 4) + " cm"; }
 }
 
 const char* taskStateName(TaskState s) {
@@ -62,8 +63,10 @@ TaskStateMachine::TaskStateMachine(const TaskConfig& config, GraspSelector& sele
                                    Gripper& gripper, const Vec7& q_home, const Vec7& q_place)
     : config_(config), selector_(selector), contact_(contact), gripper_(gripper), q_home_(q_home), q_place_(q_place) {}
 
+void TaskStateMachine::logAt(double t, const std::string& what) { log_ += std::to_string(t).substr(0, 6) + " " + what + "\n"; }
+
 void TaskStateMachine::enter(TaskState s, double t) {
-  log_ += std::to_string(t).substr(0, 6) + " " + taskStateName(s) + "\n";
+  logAt(t, taskStateName(s));
   state_ = s;
   entered_at_ = t;
   best_line_distance_ = 1e9;
@@ -150,7 +153,7 @@ void TaskStateMachine::giveUpOnTarget(double t, const std::string& why) {
   if (state_ != TaskState::kApproach || !target_) return;
   for (const GraspCandidate& g : config_.goal_set ? ranked_ : std::vector<GraspCandidate>{*target_})
     avoided_.emplace_back(g.id, t + config_.avoid_grasp_s);
-  log_ += std::to_string(t).substr(0, 6) + " gives up on grasp " + std::to_string(target_->id) + ": " + why + "\n";
+  logAt(t, "gives up on grasp " + std::to_string(target_->id) + ": " + why);
   target_.reset();
   if (config_.goal_set) ranked_.clear();
   selector_.reset();
@@ -240,17 +243,16 @@ MotionRequest TaskStateMachine::update(const RobotState& robot) {
       const bool at_grasp = reached(T, grasp_pose_, config_.grasp_position, config_.grasp_angle_deg);
       const bool stalled = lineStalled(t, short_of);
       if (!contact && !at_grasp && stalled && config_.stall_back_out_m > 0 && short_of > config_.stall_back_out_m) {
-        log_ += std::to_string(t).substr(0, 6) + " line stalled " + std::to_string(100 * short_of).substr(0, 4) +
-                " cm short of grasp " + std::to_string(target_ ? target_->id : -1) + ": backs out\n";
+        logAt(t, "line stalled " + centimetres(short_of) + " short of grasp " + std::to_string(target_ ? target_->id : -1) +
+                     ": backs out");
         if (target_) avoided_.emplace_back(target_->id, t + config_.avoid_grasp_s);
         backing_out_ = true;
         enter(TaskState::kGraspRetreat, t);
         break;
       }
       if (contact || at_grasp || stalled) {
-        log_ += std::to_string(t).substr(0, 6) + " closes: " +
-                (contact ? std::string("contact") : at_grasp ? std::string("at the grasp") : "line stalled") + ", " +
-                std::to_string(100 * short_of).substr(0, 4) + " cm short\n";
+        logAt(t, std::string("closes: ") + (contact ? "contact" : at_grasp ? "at the grasp" : "line stalled") + ", " +
+                     centimetres(short_of) + " short");
         gripper_.grasp(0.0, config_.close_speed, config_.close_force, 0.0, config_.open_width);
         times_.closing_started = t;
         closed_at_ = -1;

@@ -109,6 +109,7 @@ class TaskStateMachine {
 
  private:
   void enter(TaskState s, double t);
+  void logAt(double t, const std::string& what);  // one line of the task log, stamped with t
   bool handPresented(double t) const;
   bool reached(const Pose& T, const Pose& goal, double position, double angle_deg) const;
   bool lineStalled(double t, double distance);
