@@ -138,7 +138,10 @@ TEST_F(MpcBehaviourTest, GoalSetWithUnreachableGraspsConvergesToTheReachableOne)
   std::printf("goal set {2 m away, inside the table, reachable}: reached the reachable one after %.2f s, final error %.4f m\n",
               t, (trace.tcp.back().translation() - goal_.translation()).norm());
   EXPECT_GT(t, 0.0);
-  EXPECT_TRUE(near(trace.tcp.back(), goal_));
+  // It stays with the reachable member (the others are 2 m and 0.3 m off). Once there the plan drifts
+  // by millimetres (the same with the reachable goal alone): 1.7 mm at 3.5 s, then 0.71 or 1.02 cm at
+  // 5 s as float rounding of the weighted mean goes (threads' sums grouped or not).
+  EXPECT_TRUE(near(trace.tcp.back(), goal_, 0.02));
 }
 
 TEST_F(MpcBehaviourTest, StraightLineCostKeepsTheTcpCloserToTheSegment) {

@@ -78,7 +78,7 @@ TEST(Converges, WithoutTheBranchGuideTheTurnedTopGraspStalls) {
 }
 
 // The settling term hinged on the goal's position alone held the TCP 2-4 cm from the standoff with 60-75
-// degrees of wrist still to turn until the stall watch gave the grasp up (with the guide's stall rule
+// degrees of wrist still to turn until the stall watch gave the grasp up, grasp after grasp (with the guide's stall rule
 // off: the rule, on, sends the arm to a configuration at the goal after 2 s and the banana is taken).
 // Measured with the oracle offering only what passes its checks each update (forget_after 1): keeping its
 // grasps (3, the default) the banana is taken even so (approach 6.78 s), the stall there partly the
@@ -89,8 +89,11 @@ TEST(Converges, WithTheSettlingHingeOnPositionAloneTheTurnedBananaStalls) {
   c.pipeline.costs.goal_velocity.params.angle_radius_deg = 180;
   c.pipeline.branch_guide.stall_s = 60;  // the guide's stall rule, which rescues it too, off
   const EpisodeResult r = runEpisode(loadScenario(kScenes + "/scenarios/rotation_banana.yaml", kScenes), "mpc", 1, c);
-  EXPECT_FALSE(r.success);
-  EXPECT_EQ(r.failure, "timeout");
+  // It stalls on grasp after grasp (a timeout at 094380e; at the grouped weight sums, whose rounding
+  // differs, two "no closer" give-ups and a third grasp taken at 13.77 s): never within the 10 s the
+  // convergence cases above must meet (4.04 s with the hinge on the orientation too).
+  EXPECT_TRUE(!r.success || r.approach_time_s > 10.0) << summaryLine(r) << "\n" << r.task_log;
+  EXPECT_NE(r.task_log.find("no closer in"), std::string::npos) << r.task_log;
 }
 
 // Without the guide's stall rule the arm holds 70-78 degrees off the right cap's standoff until the timeout

@@ -88,6 +88,28 @@ inline double sum(vf a) {
   return s;
 }
 
+// out[i] = the sum of in[i]'s lanes, i < n, in float: kLanes elements at a time, transposed in registers
+// and added as a tree (a lane loop per element is a chain of dependent additions).
+inline void sumLanes(const vf* in, int n, float* out) {
+  auto chunk = [&](int c) {
+    vf m[kLanes];
+    for (int l = 0; l < kLanes; ++l) m[l] = in[c + l];
+    transpose(m);
+    for (int width = kLanes / 2; width >= 1; width /= 2)
+      for (int l = 0; l < width; ++l) m[l] = m[l] + m[l + width];
+    __builtin_memcpy(out + c, &m[0], sizeof(vf));
+  };
+  int c = 0;
+  for (; c + kLanes <= n; c += kLanes) chunk(c);
+  if (c < n && n >= kLanes) chunk(n - kLanes);  // the last elements again, overlapping: same values
+  else
+    for (; c < n; ++c) {
+      float s = 0;
+      for (int l = 0; l < kLanes; ++l) s += in[c][l];
+      out[c] = s;
+    }
+}
+
 // sin and cos together: Cody-Waite reduction to [-pi/4, pi/4], then Cephes' minimax polynomials.
 inline void sincos(vf x, vf& s, vf& c) {
   const vf t = x * 0.63661977236758134f;  // 2 / pi

@@ -67,6 +67,7 @@ KinematicChain KinematicChain::fromUrdf(const UrdfModel& urdf, const std::string
   base.name = base_link;
   base.R_parent.setIdentity();
   base.p_parent.setZero();
+  base.identity_parent = true;
   chain.frames_.push_back(base);
 
   int n_joints = 0;
@@ -78,6 +79,7 @@ KinematicChain KinematicChain::fromUrdf(const UrdfModel& urdf, const std::string
     f.R_parent = toMatrix(j->parent_to_joint_origin_transform.rotation);
     const auto& p = j->parent_to_joint_origin_transform.position;
     f.p_parent = Eigen::Vector3d(p.x, p.y, p.z);
+    f.identity_parent = f.R_parent == Eigen::Matrix3d::Identity();
     if (j->type == urdf::Joint::REVOLUTE) {
       if (n_joints == kDof) throw InputError(source, key, "more than 7 revolute joints between base and tip");
       Eigen::Vector3d a(j->axis.x, j->axis.y, j->axis.z);
@@ -88,6 +90,7 @@ KinematicChain KinematicChain::fromUrdf(const UrdfModel& urdf, const std::string
       f.axis = a;
       f.axis_outer = a * a.transpose();
       f.axis_cross << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+      f.axis_z = a == Eigen::Vector3d::UnitZ();
       chain.joint_names_[n_joints] = j->name;
       JointLimits& L = chain.limits_;
       L.q_min[n_joints] = j->limits->lower;
@@ -118,19 +121,36 @@ int KinematicChain::frameIndex(const std::string& link_name) const {
   throw InputError("kinematic chain", "link '" + link_name + "'", "not on the chain");
 }
 
+namespace {
+
+// From the parent's frame (R, p) to this frame's before its joint turns: the fixed transform.
+inline void fixedStep(const KinematicChain::Frame& f, Eigen::Matrix3d& R, Eigen::Vector3d& p) {
+  p += R * f.p_parent;
+  if (!f.identity_parent) R = R * f.R_parent;
+}
+
+// The joint's turn by q (about local z: two columns mixed; else Rodrigues' formula).
+inline void turn(const KinematicChain::Frame& f, double q, Eigen::Matrix3d& R) {
+  const double s = std::sin(q), c = std::cos(q);
+  if (f.axis_z) {
+    const Eigen::Vector3d x = R.col(0), y = R.col(1);
+    R.col(0) = c * x + s * y;
+    R.col(1) = c * y - s * x;
+  } else {
+    R = R * (c * Eigen::Matrix3d::Identity() + s * f.axis_cross + (1 - c) * f.axis_outer);
+  }
+}
+
+}  // namespace
+
 void KinematicChain::forward(const Vec7& q, std::vector<Pose>& T) const {
   T.resize(frames_.size());
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   for (size_t i = 0; i < frames_.size(); ++i) {
     const Frame& f = frames_[i];
-    p += R * f.p_parent;
-    R = R * f.R_parent;
-    if (f.joint >= 0) {
-      const double s = std::sin(q[f.joint]), c = std::cos(q[f.joint]);
-      const Eigen::Matrix3d Rj = c * Eigen::Matrix3d::Identity() + s * f.axis_cross + (1 - c) * f.axis_outer;
-      R = R * Rj;
-    }
+    fixedStep(f, R, p);
+    if (f.joint >= 0) turn(f, q[f.joint], R);
     T[i].linear() = R;
     T[i].translation() = p;
     T[i].makeAffine();
@@ -138,9 +158,16 @@ void KinematicChain::forward(const Vec7& q, std::vector<Pose>& T) const {
 }
 
 Pose KinematicChain::tipPose(const Vec7& q) const {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  for (const Frame& f : frames_) {
+    fixedStep(f, R, p);
+    if (f.joint >= 0) turn(f, q[f.joint], R);
+  }
   Pose T;
-  Mat6x7 J;
-  tipPoseJacobian(q, T, J);
+  T.linear() = R;
+  T.translation() = p;
+  T.makeAffine();
   return T;
 }
 
@@ -149,14 +176,11 @@ void KinematicChain::tipPoseJacobian(const Vec7& q, Pose& T_tip, Mat6x7& J) cons
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   Eigen::Matrix<double, 3, kDof> axes, origins;
   for (const Frame& f : frames_) {
-    p += R * f.p_parent;
-    R = R * f.R_parent;
-    if (f.joint >= 0) {
-      axes.col(f.joint) = R * f.axis;
-      origins.col(f.joint) = p;
-      const double s = std::sin(q[f.joint]), c = std::cos(q[f.joint]);
-      R = R * (c * Eigen::Matrix3d::Identity() + s * f.axis_cross + (1 - c) * f.axis_outer);
-    }
+    fixedStep(f, R, p);
+    if (f.joint < 0) continue;
+    axes.col(f.joint) = f.axis_z ? Eigen::Vector3d(R.col(2)) : Eigen::Vector3d(R * f.axis);  // its turn keeps both
+    origins.col(f.joint) = p;
+    turn(f, q[f.joint], R);
   }
   for (int j = 0; j < kDof; ++j) {
     J.block<3, 1>(0, j) = axes.col(j).cross(p - origins.col(j));

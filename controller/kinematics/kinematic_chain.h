@@ -42,6 +42,8 @@ class KinematicChain {
     Eigen::Matrix3d axis_cross;  // [a]x, for Rodrigues' formula
     Eigen::Matrix3d axis_outer;  // a a^T
     Eigen::Vector3d axis;
+    bool identity_parent = false;  // R_parent is the identity: no product
+    bool axis_z = false;           // turns about its local z (the Panda's): two columns mixed, no Rodrigues
   };
   const Frame& frame(int i) const { return frames_[i]; }
 

@@ -22,7 +22,7 @@ inline Vec6 resolvedRateTwist(const Pose& T, const Pose& goal, double k_position
 // J^T (J J^T + lambda^2 I)^-1 twist: bounded joint velocities near singularities.
 inline Vec7 dampedLeastSquares(const Mat6x7& J, const Vec6& twist, double lambda) {
   const Eigen::Matrix<double, 6, 6> A = J * J.transpose() + lambda * lambda * Eigen::Matrix<double, 6, 6>::Identity();
-  return J.transpose() * A.ldlt().solve(twist);
+  return J.transpose() * A.llt().solve(twist);  // positive definite by the damping
 }
 
 }  // namespace handover

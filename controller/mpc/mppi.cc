@@ -1,7 +1,9 @@
 #include "controller/mpc/mppi.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -39,7 +41,10 @@ Mppi::Mppi(const KinematicChain& chain, const CollisionModel& collision, const M
   }
   if (config.threads < 1) throw std::invalid_argument("Mppi: threads must be at least 1");
   workers_.resize(config.threads);
-  for (Worker& w : workers_) w.step = std::make_unique<StepKinematics<simd::vf>>();
+  for (Worker& w : workers_) {
+    w.step = std::make_unique<StepKinematics<simd::vf>>();
+    w.lanes.resize(static_cast<size_t>(H) * kDof);
+  }
   zeros_.assign(static_cast<size_t>(H) * kDof, 0.0f);
   mean_f_.assign(static_cast<size_t>(H) * kDof, 0.0f);
   limit_f_.resize(static_cast<size_t>(H) * kDof);
@@ -50,8 +55,10 @@ Mppi::Mppi(const KinematicChain& chain, const CollisionModel& collision, const M
   drawNoise();
   actions_.assign(static_cast<size_t>(blocks_) * H * kDof, simd::vf{});
   costs_.assign(static_cast<size_t>(blocks_) * simd::kLanes, 0.0);
-  weights_ = costs_;
-  weighted_sum_.assign(static_cast<size_t>(H) * kDof, simd::vf{});
+  const int groups = std::min(kSumGroups, blocks_);
+  for (int g = 0; g < groups; ++g)
+    groups_.push_back({blocks_ * g / groups, blocks_ * (g + 1) / groups, 0.0, 0.0,
+                       std::vector<float>(static_cast<size_t>(H) * kDof)});
   reset();
 }
 
@@ -197,6 +204,33 @@ void Mppi::rolloutBlock(int b, const Vec7& q0, const Vec7& dq0, StepKinematics<s
   for (int l = 0; l < simd::kLanes; ++l) costs_[static_cast<size_t>(b) * simd::kLanes + l] = total[l];
 }
 
+// The group's weights exp(-(cost - m) / beta), m its least cost, and their action sums, in block order,
+// the lanes added at the end (by the worker that rolled the group out: its actions stay in that core's
+// cache, and only the sums go to the caller's). Weights below 1e-12 (and padding lanes) count as 0: tiny
+// floats would be denormal, and slow.
+void Mppi::sumGroup(SumGroup& group, Worker& worker) {
+  const int n = config_.particles;
+  const int H = horizon();
+  group.least = std::numeric_limits<double>::infinity();
+  for (int p = group.first * simd::kLanes; p < std::min(group.end * simd::kLanes, n); ++p)
+    group.least = std::min(group.least, costs_[p]);
+  group.z = 0;
+  std::vector<simd::vf>& sum = worker.lanes;
+  std::fill(sum.begin(), sum.end(), simd::vf{});
+  for (int b = group.first; b < group.end; ++b) {
+    simd::vf w{};
+    for (int l = 0; l < simd::kLanes; ++l) {
+      const int p = b * simd::kLanes + l;
+      const double wp = p < n ? std::exp(-(costs_[p] - group.least) / config_.beta) : 0.0;
+      group.z += wp;
+      w[l] = wp < 1e-12 ? 0.0f : static_cast<float>(wp);
+    }
+    const simd::vf* a = &actions_[index(b, 0, 0)];
+    for (int i = 0; i < H * kDof; ++i) sum[i] = sum[i] + w * a[i];
+  }
+  simd::sumLanes(sum.data(), H * kDof, group.sum.data());
+}
+
 void Mppi::iterate(const Vec7& q, const Vec7& dq, const MpcGoals& goals) {
   goals_f_.prepare(goals);
   if (config_.resample_noise) drawNoise();  // cheap after the first call: picks from the pool
@@ -205,13 +239,19 @@ void Mppi::iterate(const Vec7& q, const Vec7& dq, const MpcGoals& goals) {
   if (proposal_slot < config_.particles && !proposal_.empty()) picks_[proposal_slot] = -1;  // no noise
   for (int t = 0; t < horizon(); ++t)
     for (int j = 0; j < kDof; ++j) mean_f_[static_cast<size_t>(t) * kDof + j] = static_cast<float>(mean_[t][j]);
-  // Blocks are independent and each is computed the same way on any worker: the split changes no result.
+  // Blocks are independent and each is computed the same way on any worker, and each group of blocks is
+  // weighed and summed by the worker that rolled it out (its actions stay in that core's cache): the split
+  // changes no result.
+  const int groups = static_cast<int>(groups_.size());
   auto job = [&](int w) {
     Worker& worker = workers_[w];
     const int n = static_cast<int>(workers_.size());
-    for (int b = blocks_ * w / n; b < blocks_ * (w + 1) / n; ++b) {
-      sampleBlock(b, b == blocks_ * w / n);
-      rolloutBlock(b, q, dq, *worker.step);
+    for (int g = groups * w / n; g < groups * (w + 1) / n; ++g) {
+      for (int b = groups_[g].first; b < groups_[g].end; ++b) {
+        sampleBlock(b, b == groups_[groups * w / n].first);
+        rolloutBlock(b, q, dq, *worker.step);
+      }
+      sumGroup(groups_[g], worker);
     }
   };
   if (threads_) threads_->run(job);
@@ -222,26 +262,19 @@ void Mppi::iterate(const Vec7& q, const Vec7& dq, const MpcGoals& goals) {
   for (int p = 1; p < n; ++p)
     if (costs_[p] < costs_[best]) best = p;
   best_cost_ = costs_[best];
-  double sum = 0;
-  for (int p = 0; p < n; ++p) sum += weights_[p] = std::exp(-(costs_[p] - best_cost_) / config_.beta);
-  // The weighted mean in lanes, in memory order: weights normalised in double, accumulated in float.
-  // Weights below 1e-12 (and padding lanes) count as 0: tiny floats would be denormal, and slow.
+  // softmax(-cost / beta) over all particles from the groups' sums: group g's weights are relative to its
+  // own least cost m_g, so it counts exp(-(m_g - best) / beta) of its sums.
   const int H = horizon();
-  std::fill(weighted_sum_.begin(), weighted_sum_.end(), simd::vf{});
-  for (int b = 0; b < blocks_; ++b) {
-    simd::vf w{};
-    for (int l = 0; l < simd::kLanes; ++l) {
-      const int p = b * simd::kLanes + l;
-      const double wp = p < n ? weights_[p] / sum : 0.0;
-      w[l] = wp < 1e-12 ? 0.0f : static_cast<float>(wp);
-    }
-    const simd::vf* a = &actions_[index(b, 0, 0)];
-    for (int i = 0; i < H * kDof; ++i) weighted_sum_[i] = weighted_sum_[i] + w * a[i];
-  }
+  const size_t G = groups_.size();
+  std::array<double, kSumGroups> share;
+  double z = 0;
+  for (size_t g = 0; g < G; ++g) z += groups_[g].z * (share[g] = std::exp(-(groups_[g].least - best_cost_) / config_.beta));
+  for (size_t g = 0; g < G; ++g) share[g] /= z;
   const double step = config_.step_size;
   for (int t = 0; t < H; ++t) {
-    Vec7 avg;
-    for (int j = 0; j < kDof; ++j) avg[j] = simd::sum(weighted_sum_[static_cast<size_t>(t) * kDof + j]);
+    Vec7 avg = Vec7::Zero();
+    for (size_t g = 0; g < G; ++g)
+      for (int j = 0; j < kDof; ++j) avg[j] += share[g] * groups_[g].sum[static_cast<size_t>(t) * kDof + j];
     mean_[t] = (1 - step) * mean_[t] + step * avg;
     for (int j = 0; j < kDof; ++j) best_[t][j] = action(best, t, j);
   }

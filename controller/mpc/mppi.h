@@ -58,10 +58,21 @@ class Mppi {
   void rolloutBlock(int b, const Vec7& q, const Vec7& dq, StepKinematics<simd::vf>& k, std::vector<simd::vf>* per_term = nullptr);
   void drawNoise();
 
+  // A fixed run of blocks (kSumGroups of them, whatever the thread count, so that the sums' rounding does
+  // not depend on it): the weights relative to its least cost, their sum and the weighted action sums.
+  static constexpr int kSumGroups = 8;
+  struct SumGroup {
+    int first, end;  // blocks
+    double least, z;
+    std::vector<float> sum;  // [step][joint]
+  };
+
   // Each worker's own buffers (DESIGN: read-only model, per-thread data).
   struct Worker {
     std::unique_ptr<StepKinematics<simd::vf>> step;
+    std::vector<simd::vf> lanes;  // a group's weighted sums before the lanes are added
   };
+  void sumGroup(SumGroup& group, Worker& worker);
 
   MppiConfig config_;
   RolloutKinematics kin_;
@@ -71,8 +82,8 @@ class Mppi {
   std::vector<double> time_left_;
   std::vector<simd::vf> actions_;  // [block][step][joint]
   std::vector<Vec7> mean_, best_, proposal_;
-  std::vector<double> costs_, weights_;
-  std::vector<simd::vf> weighted_sum_;  // [step][joint], lanes summed at the end
+  std::vector<double> costs_;
+  std::vector<SumGroup> groups_;  // threads split the groups
   double best_cost_ = 0;
   std::mt19937_64 rng_;
   std::vector<float> pool_;  // [sequence][step][joint]
