@@ -2,7 +2,10 @@
 // determinism, config errors, and reaching a pose from home.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
+#include <vector>
 
 #include "controller/common/scenes_dir.h"
 #include "controller/common/input_error.h"
@@ -231,6 +234,54 @@ TEST_F(MppiTest, TwoThreadsGiveTheSameIterationsAsOne) {
   }
   EXPECT_EQ(c1, c2);
   EXPECT_EQ(c1, c3);
+}
+
+// The update against the rule computed here in double from the particles' costs and actions: the mean
+// moves by step_size toward the softmax(-cost / beta)-weighted mean (the groups' partial sums are exact).
+TEST_F(MppiTest, TheUpdateIsTheSoftmaxWeightedMeanOfTheParticles) {
+  Pose goal = chain_.tipPose(pandaHome());
+  goal.translation() += Eigen::Vector3d(0.1, 0.2, -0.1);
+  const MpcGoals goals = everything(goal);
+  MppiConfig c;
+  c.particles = 203;  // 13 blocks over 8 groups, the last block partly padding
+  c.beta = 200;       // many particles share the weight
+  c.step_size = 0.7;
+  Mppi m(chain_, collision_, c);
+  m.iterate(pandaHome(), Vec7::Constant(0.1), goals);  // a mean that is not zero
+  const std::vector<Vec7> before = m.mean();
+  m.iterate(pandaHome(), Vec7::Constant(0.1), goals);
+  const std::vector<double>& cost = m.particleCosts();
+  const double least = *std::min_element(cost.begin(), cost.begin() + c.particles);
+  double z = 0, largest_share = 0;
+  for (int p = 0; p < c.particles; ++p) z += std::exp(-(cost[p] - least) / c.beta);
+  std::vector<Vec7> expected(m.horizon(), Vec7::Zero());
+  for (int p = 0; p < c.particles; ++p) {
+    const double w = std::exp(-(cost[p] - least) / c.beta) / z;
+    largest_share = std::max(largest_share, w);
+    for (int t = 0; t < m.horizon(); ++t)
+      for (int j = 0; j < kDof; ++j) expected[t][j] += w * m.action(p, t, j);
+  }
+  EXPECT_LT(largest_share, 0.5);  // the test weighs many particles, not one
+  double worst = 0, moved = 0;
+  for (int t = 0; t < m.horizon(); ++t) {
+    const Vec7 want = (1 - c.step_size) * before[t] + c.step_size * expected[t];
+    worst = std::max(worst, (want - m.mean()[t]).cwiseAbs().maxCoeff());
+    moved = std::max(moved, (m.mean()[t] - before[t]).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-5);  // float sums of accelerations of a few rad/s^2
+  EXPECT_GT(moved, 1e-3);
+}
+
+TEST(SimdTest, SumLanesAddsEachElementsLanes) {
+  for (int n : {5, 16, 37}) {
+    std::vector<simd::vf> in(n);
+    for (int i = 0; i < n; ++i)
+      for (int l = 0; l < simd::kLanes; ++l) in[i][l] = static_cast<float>(i + 0.25 * l);
+    std::vector<float> out(n, -1.0f);
+    simd::sumLanes(in.data(), n, out.data());
+    for (int i = 0; i < n; ++i)
+      EXPECT_FLOAT_EQ(out[i], simd::kLanes * i + 0.25f * simd::kLanes * (simd::kLanes - 1) / 2) << n << ": " << i;
+  }
 }
 
 TEST_F(MppiTest, ReachesAStaticPoseFromHomeWithinOneCentimetreAndFiveDegrees) {
