@@ -217,7 +217,8 @@ void Mppi::sumGroup(SumGroup& group, Worker& worker) {
   group.z = 0;
   std::vector<simd::vf>& sum = worker.lanes;
   std::fill(sum.begin(), sum.end(), simd::vf{});
-  for (int b = group.first; b < group.end; ++b) {
+  // A group whose every cost overflowed weighs nothing (inf - inf would poison the sums).
+  for (int b = group.first; b < group.end && std::isfinite(group.least); ++b) {
     simd::vf w{};
     for (int l = 0; l < simd::kLanes; ++l) {
       const int p = b * simd::kLanes + l;
