@@ -81,13 +81,6 @@ inline void transpose(vf (&m)[kLanes]) {
   }
 }
 
-// Sum over lanes, in double (a fixed order: the result does not depend on anything but the lanes).
-inline double sum(vf a) {
-  double s = 0;
-  for (int i = 0; i < kLanes; ++i) s += a[i];
-  return s;
-}
-
 // out[i] = the sum of in[i]'s lanes, i < n, in float: kLanes elements at a time, transposed in registers
 // and added as a tree (a lane loop per element is a chain of dependent additions).
 inline void sumLanes(const vf* in, int n, float* out) {
