@@ -25,8 +25,9 @@ struct Case {
   const char* name;
   const char* yaml;       // a scenario file's text, or empty for the shipped one of that name
   const char* method;
-  double approach_s;      // measured on an AMD Zen 5 at 626ff30 (another SIMD width samples otherwise)
+  double approach_s;      // measured on an AMD Zen 5 (another SIMD width samples otherwise)
   double limit_s = 10.0;  // it converges within this of the hand's arrival (the stalls ran into the 25 s timeout)
+  int seed = 1;
 };
 
 class Converges : public ::testing::TestWithParam<Case> {};
@@ -39,7 +40,7 @@ TEST_P(Converges, WithinTheStatedApproachTime) {
   // build the right cap's 13.3 s approach left its 5-6 s place unfinished at 25 s, at 626ff30).
   EpisodeConfig config = oracle();
   config.time_limit_s = 40;
-  const EpisodeResult r = runEpisode(s, c.method, 1, config);
+  const EpisodeResult r = runEpisode(s, c.method, c.seed, config);
   EXPECT_TRUE(r.success) << summaryLine(r) << "\n" << r.task_log;
   EXPECT_EQ(r.grasp_attempts, 1) << r.task_log;
   EXPECT_LE(r.approach_time_s, c.limit_s) << summaryLine(r) << " (measured: " << c.approach_s << " s)";
@@ -51,18 +52,23 @@ constexpr const char* kTopLeft45 = "object: cracker_box\nholding: top\nlocation:
 
 INSTANTIATE_TEST_SUITE_P(
     StallCases, Converges,
+    // approach_s as measured with the waypoint detour (the commit after 24766a6)
     ::testing::Values(Case{"location_pepper_bottle_center_cap", "", "mpc", 7.45},
-                      Case{"location_cracker_box_center_top", "", "mpc", 6.51},
-                      Case{"location_pepper_bottle_center_cap", "", "mpc-goalset", 8.33},
+                      Case{"location_cracker_box_center_top", "", "mpc", 6.49},
+                      Case{"location_pepper_bottle_center_cap", "", "mpc-goalset", 9.09},  // 7.56 before the waypoint
                       Case{"top_centre_turned_45", kTopCentre45, "mpc", 6.87},  // 14.11 s without the guide
-                      Case{"top_left_turned_45", kTopLeft45, "mpc", 7.85},
+                      Case{"top_left_turned_45", kTopLeft45, "mpc", 8.18},
                       Case{"rotation_banana", "", "mpc", 4.04},  // timed out with the settling hinge on position alone
                       // the guide's stall rule waits stall_s (2 s) before its detour
-                      // (15.07 s on the portable build at 626ff30, whose SIMD width samples otherwise;
-                      // 13.34 s there with the 25 s episode limit, which its place then overran)
-                      Case{"location_pepper_bottle_right_cap", "", "mpc", 10.57, 17.0}),  // IK reached it only 2 rad away
+                      // (10.57 s at 626ff30; 15.07 s on the portable build then, whose SIMD width samples otherwise)
+                      Case{"location_pepper_bottle_right_cap", "", "mpc", 15.46, 17.0},  // IK reached it only 2 rad away
+                      // Chasing goal-set members that came and went left the arm above the hand, where every
+                      // detour's joint line crossed the camera's view of the hand: a timeout with no attempt
+                      // until detours went by home first (the suites' one zero-attempt timeout at 1dcc66e).
+                      Case{"location_banana_right_below", "", "mpc-goalset", 12.21, 15.0, 2}),
     [](const ::testing::TestParamInfo<Case>& i) {
       std::string n = std::string(i.param.name) + "_" + i.param.method;
+      if (i.param.seed != 1) n += "_seed" + std::to_string(i.param.seed);
       for (char& ch : n)
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
       return n;

@@ -1,5 +1,6 @@
 #include "controller/motion/branch_guide.h"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 
@@ -40,6 +41,7 @@ BranchGuide::BranchGuide(const KinematicChain& chain, const CollisionModel& coll
 
 void BranchGuide::reset() {
   target_.reset();
+  to_waypoint_ = false;
   reference_error_ = 0;
   pending_stall_ = false;
   checked_at_ = -1e9;
@@ -71,6 +73,8 @@ std::optional<Vec7> BranchGuide::update(double t, const Vec7& q, const std::vect
       return std::nullopt;
     }
   }
+  if (!target_) to_waypoint_ = false;
+  if (to_waypoint_) return target_;
   // A stall waits for the next check that can take it (in the guide's thread, one may be in flight).
   if (!target_ && stalled(t, q, goals)) pending_stall_ = true;
   if (async_) {  // the real robot's loop: the check runs in the guide's thread, its outcome applied when ready
@@ -135,6 +139,7 @@ void BranchGuide::apply(const Decision& d, double t, const Vec7& q) {
   }
   unreachable_ = !d.best;
   target_ = d.best;
+  to_waypoint_ = d.best && waypoint_ && *d.best == *waypoint_;
 }
 
 BranchGuide::Decision BranchGuide::decide(const Vec7& q, const std::vector<Pose>& goals, const MotionObstacles& obstacles,
@@ -177,16 +182,36 @@ BranchGuide::Decision BranchGuide::decide(const Vec7& q, const std::vector<Pose>
     }
   }
   // No goal from here: the nearest clear configuration at any goal, those clear of the hand and
-  // out of the camera's view first.
-  int best_penalty = 3;
+  // out of the camera's view first, and of those the nearest whose joint line from here is as clear.
+  struct Candidate {
+    Vec7 q;
+    int penalty;
+    double distance;
+  };
+  std::vector<Candidate> candidates;
   for (const Pose& goal : goals)
-    for (const Vec7& s : feasibility_.clearStandoffs(grasp(goal), line_in_m_, environment, table, q)) {
-      const int p = penalty(s);
-      if (!d.best || p < best_penalty || (p == best_penalty && (s - q).norm() < (*d.best - q).norm())) {
-        d.best = s;
-        best_penalty = p;
-      }
+    for (const Vec7& s : feasibility_.clearStandoffs(grasp(goal), line_in_m_, environment, table, q))
+      candidates.push_back({s, penalty(s), (s - q).norm()});
+  if (candidates.empty()) return d;
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return a.penalty != b.penalty ? a.penalty < b.penalty : a.distance < b.distance;
+  });
+  // The line's worst sample (its end excluded: the candidate's own penalty).
+  auto linePenalty = [&](const Vec7& a, const Vec7& b) {
+    int worst = 0;
+    for (int i = 1; i < kLineSamples; ++i) worst = std::max(worst, penalty(a + (b - a) * (double(i) / kLineSamples)));
+    return worst;
+  };
+  d.best = candidates.front().q;
+  const int lines = std::min<int>(candidates.size(), kLinesTried);
+  for (int i = 0; i < lines; ++i)
+    if (linePenalty(q, candidates[i].q) <= candidates[i].penalty) {
+      d.best = candidates[i].q;
+      return d;
     }
+  // Every line tried crosses the hand or the view: by the waypoint, if the way there is clear.
+  if (waypoint_ && penalty(*waypoint_) == 0 && linePenalty(q, *waypoint_) == 0 && (q - *waypoint_).cwiseAbs().maxCoeff() > config_.arrive_rad)
+    d.best = *waypoint_;
   return d;
 }
 

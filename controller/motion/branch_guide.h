@@ -57,6 +57,10 @@ class BranchGuide {
   // thread and its outcome is applied at the first update after it finished; update() itself is then
   // cheap. Without it (the simulator, lockstep mocks) checks run inside update(), as measured.
   void setAsync();
+  // A configuration clear of the hand and out of the camera's view (home): a detour whose straight
+  // joint line crosses the hand or the view goes there first (the MPC follows a joint goal along that line;
+  // it does not find the way around the view, a wall of the paper's constraint weight).
+  void setWaypoint(const Vec7& q) { waypoint_ = q; }
 
   void reset();
   // Each control period (time t): the configuration to head for, or nullopt to follow the pose goals.
@@ -100,6 +104,10 @@ class BranchGuide {
   GraspFeasibility feasibility_;
   double line_in_m_, occlusion_radius_;
   std::optional<Vec7> target_;
+  std::optional<Vec7> waypoint_;
+  bool to_waypoint_ = false;  // target_ is the waypoint: no checks until there
+  static constexpr int kLineSamples = 8;  // along a detour's joint line
+  static constexpr int kLinesTried = 8;   // the nearest detours whose lines are checked
   double checked_at_ = -1e9;
   double best_left_ = 0, progress_at_ = 0;  // the detour's progress
   int detours_ = 0, stalls_ = 0;

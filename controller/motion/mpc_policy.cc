@@ -11,6 +11,7 @@ MpcPolicy::MpcPolicy(Mppi& mppi, const KinematicChain& chain, const CollisionMod
     : mpc_(mppi, chain.limits(), robot_period, threading), line_(chain, line_config, q_home, robot_period),
       guide_(chain, collision, guide, line_in_m, occlusion_radius) {
   mpc_.setProposer(lineProposer(chain, mppi.config().dt, proposal));
+  guide_.setWaypoint(q_home);
   // Free-running (a real robot's loop): the guide's IK checks leave the loop thread too.
   if (threading == PlannerThreading::kThreaded) guide_.setAsync();
 }
