@@ -15,6 +15,12 @@
 // 70-78 degrees off it for 20 s, IK's solution 2 rad away on joint 1): when the TCP's error to the
 // nearest goal has stayed within `stall_progress` of itself for `stall_s` (neither fallen, nor risen as when
 // the goals move away), the guide heads for the nearest clear solution as when none is reachable.
+// The MPC follows a detour's joint goal along the straight joint line, and the camera's view of the hand
+// is a wall on it (the paper's constraint weight, 5000): of the nearest detours, the first whose line stays
+// as clear of the hand and the view as its end is taken; when none is, the arm goes by the waypoint (home)
+// first, if the way there is clear (measured, location_banana_right_below mpc-goalset seed 2: above the
+// hand, every line crossed the view; the MPC held 0.32 rad from the detour for 2 s, the occlusion cost on
+// the joint line 29666 against the joint goal's 612; by home it took the banana at 12.2 s).
 #include <atomic>
 #include <memory>
 #include <optional>
