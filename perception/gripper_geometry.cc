@@ -19,6 +19,12 @@ void addBoxSurface(const Eigen::Vector3d& c, const Eigen::Vector3d& h, double sp
 
 }  // namespace
 
+std::vector<Eigen::Vector3d> GripperGeometry::fingerSurfacePoints(double side, double width, double spacing) const {
+  std::vector<Eigen::Vector3d> points;
+  addBoxSurface(fingerCentre(side, width), fingerHalfExtents(), spacing, points);
+  return points;
+}
+
 std::vector<Eigen::Vector3d> GripperGeometry::surfacePoints(double width, double spacing) const {
   std::vector<Eigen::Vector3d> points;
   for (double side : {1.0, -1.0}) addBoxSurface(fingerCentre(side, width), fingerHalfExtents(), spacing, points);

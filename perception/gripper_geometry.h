@@ -20,6 +20,8 @@ struct GripperGeometry {
   double padOffset() const { return pad_length / 2 - finger_tip; }
   // Points on the surfaces of both fingers (open to `width`) and of the hand body, about `spacing` apart.
   std::vector<Eigen::Vector3d> surfacePoints(double width, double spacing = 0.01) const;
+  // The finger on `side` (+1: +y) alone.
+  std::vector<Eigen::Vector3d> fingerSurfacePoints(double side, double width, double spacing = 0.01) const;
   // The boxes of the finger on `side` (+1: +y) with the gripper open to `width`, and of the hand body, in
   // the TCP frame (centre, half extents).
   Eigen::Vector3d fingerCentre(double side, double width) const {

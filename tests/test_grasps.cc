@@ -60,15 +60,43 @@ TEST(OracleGraspSource, DropsGraspsThatWouldTouchTheHand) {
   const GripperGeometry gripper;
   const auto hand = rig.handover->scenario().hand.posed("wrap_large");
   const Pose T_palm = rig.handover->human().palmPose();
-  for (const GraspCandidate& g : grasps)
+  for (const GraspCandidate& g : grasps) {
     for (const Eigen::Vector3d& p : gripper.surfacePoints(gripper.max_width, 0.015))
       ASSERT_GE(handDistance(hand, T_palm, g.T_base_grasp * p), config.hand_clearance - 1e-9);
+    // Closed on the object, too (the fingers sweep inward from the open gripper's surface).
+    for (double side : {1.0, -1.0})
+      for (const Eigen::Vector3d& p : gripper.fingerSurfacePoints(side, g.width, 0.015))
+        ASSERT_GE(handDistance(hand, T_palm, g.T_base_grasp * p), config.hand_clearance - 1e-9) << "grasp " << g.id;
+  }
   // Same seed, same grasps; the noise moves them by millimetres.
   OracleGraspSource again(*rig.handover, config, 1);
   const auto repeat = again.generate(0);
   ASSERT_EQ(repeat.size(), grasps.size());
   for (size_t i = 0; i < grasps.size(); ++i) EXPECT_TRUE(repeat[i].T_base_grasp.isApprox(grasps[i].T_base_grasp));
   std::printf("%zu of %d grasps clear of the hand\n", grasps.size(), source.graspsOnObject());
+}
+
+// The towel, held its first way: the open gripper clear of the hand by 1.5 cm, the lower finger closed
+// up onto the towel beside the little finger and touched it (mpc-goalset, seed 1, at 1dcc66e). Offered
+// grasps keep their clearance with the fingers closed on the object.
+TEST(OracleGraspSource, KeepsTheClosedFingersClearOfTheHand) {
+  testing_support::HandoverRig rig(testing_support::scenario("object: towel\nlocation: center\nseed: 38\napproach: {duration_s: 0}\n"));
+  OracleGraspConfig config;
+  config.position_noise = config.rotation_noise = 0;
+  OracleGraspSource source(*rig.handover, config, 1);
+  const std::vector<GraspCandidate> grasps = source.generate(0);
+  ASSERT_GE(grasps.size(), 1u);  // 2 of the towel's 40 (4 when the open gripper alone was checked)
+  const GripperGeometry gripper;
+  const Scenario& s = rig.handover->scenario();
+  const auto hand = s.hand.posed(s.holdingWay().grip);
+  const Pose T_palm = rig.handover->human().palmPose();
+  double closest = 1;
+  for (const GraspCandidate& g : grasps)
+    for (double side : {1.0, -1.0})
+      for (const Eigen::Vector3d& p : gripper.fingerSurfacePoints(side, g.width, 0.015))
+        closest = std::min(closest, handDistance(hand, T_palm, g.T_base_grasp * p));
+  EXPECT_GE(closest, config.hand_clearance - 1e-9);
+  std::printf("%zu of %d grasps; closed fingers at least %.1f mm from the hand\n", grasps.size(), source.graspsOnObject(), closest * 1000);
 }
 
 // A grasp near the hand passes the clearance check on some noise draws and not on others; once offered,

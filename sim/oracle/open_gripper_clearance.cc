@@ -5,12 +5,17 @@
 namespace handover {
 
 OpenGripperClearance::OpenGripperClearance(const OpenGripperLimits& limits, const GripperGeometry& gripper)
-    : limits_(limits), points_(gripper.surfacePoints(gripper.max_width, 0.015)) {
+    : limits_(limits), max_width_(gripper.max_width), points_(gripper.surfacePoints(gripper.max_width, 0.015)) {
   for (const Eigen::Vector3d& p : points_) centre_ += p / static_cast<double>(points_.size());
   for (const Eigen::Vector3d& p : points_) radius_ = std::max(radius_, (p - centre_).norm());
+  for (double side : {1.0, -1.0})
+    for (const Eigen::Vector3d& p : gripper.fingerSurfacePoints(side, gripper.max_width, 0.015)) {
+      finger_points_.push_back(p);
+      finger_side_.push_back(side);
+    }
 }
 
-bool OpenGripperClearance::accepts(const Pose& T, const Pose& T_palm_base, const PosedHand& hand) const {
+bool OpenGripperClearance::accepts(const Pose& T, const Pose& T_palm_base, const PosedHand& hand, double width) const {
   const Eigen::Vector3d outward = Eigen::Vector3d(T.translation().x(), T.translation().y(), 0).normalized();
   if (T.linear().col(2).dot(outward) < limits_.min_outward_approach) return false;
   const Pose T_palm_tcp = T_palm_base * T;  // the gripper's points in the palm frame: one transform each
@@ -20,7 +25,19 @@ bool OpenGripperClearance::accepts(const Pose& T, const Pose& T_palm_base, const
     const double z = T.linear().row(2).dot(p_tcp) + T.translation().z();
     if (z < limits_.table_clearance || hand.within(T_palm_tcp * p_tcp, limits_.hand_clearance, near)) return false;
   }
-  return true;
+  // Closing: each finger moves along y toward the other, inside the open gripper's ball (and above the
+  // lower finger's open place, which the table check saw).
+  if (width < 0) return true;
+  width = std::min(width, max_width_);
+  for (double w = max_width_ - kSweepStep;; w -= kSweepStep) {
+    w = std::max(w, width);
+    for (size_t i = 0; i < finger_points_.size(); ++i) {
+      Eigen::Vector3d p = finger_points_[i];
+      p.y() -= finger_side_[i] * (max_width_ - w) / 2;
+      if (hand.within(T_palm_tcp * p, limits_.hand_clearance, near)) return false;
+    }
+    if (w <= width) return true;
+  }
 }
 
 }  // namespace handover

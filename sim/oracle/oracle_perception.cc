@@ -38,7 +38,7 @@ std::vector<GraspCandidate> OracleGraspSource::generate(double /*t: the world's 
   for (size_t i = 0; i < grasps_.size(); ++i) {
     const Pose T = T_object * grasps_[i].T_object_tcp;
     int& misses = misses_[i];
-    if (clearance_.accepts(T, T_palm_world, hand_)) {
+    if (clearance_.accepts(T, T_palm_world, hand_, grasps_[i].width)) {
       misses = 0;
     } else if (misses >= 0 && ++misses >= config_.forget_after) {
       misses = -1;

@@ -17,7 +17,7 @@ std::vector<OfferedGrasp> offeredGrasps(const Scenario& s, const OracleGraspConf
   const Pose T_object = s.T_world_object(), T_palm_base = s.T_world_palm().inverse();
   std::vector<int> order;
   for (int i = 0; i < static_cast<int>(grasps.size()); ++i)
-    if (clearance.accepts(T_object * grasps[i].T_object_tcp, T_palm_base, hand)) order.push_back(i);
+    if (clearance.accepts(T_object * grasps[i].T_object_tcp, T_palm_base, hand, grasps[i].width)) order.push_back(i);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return grasps[a].score > grasps[b].score; });
   std::vector<OfferedGrasp> offered;
   for (int i : order) offered.push_back({i, T_object * grasps[i].T_object_tcp});
