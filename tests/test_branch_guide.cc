@@ -173,6 +173,49 @@ TEST_F(Guide, InItsOwnThreadAStallWaitsForTheNextCheck) {
   EXPECT_LE((chain_.tipPose(*detour).translation() - goals[0].translation()).norm(), BranchGuideConfig{}.position_tolerance + 1e-9);
 }
 
+// Recorded at the first detour of location_banana_right_below, mpc-goalset, seed 2, oracle (at 4fee92f with
+// the open gripper's clearance alone): the arm above the hand, the goal the banana's far-side standoff (both
+// flips), the camera's view of the hand between. Every nearby detour's joint line crosses the view, where
+// the MPC held 0.32 rad short for 2 s; the guide sends the arm home first.
+class GuideAboveTheHand : public Guide {
+ protected:
+  GuideAboveTheHand() {
+    q_ << -2.0349596, -0.776432693, 1.19084274, -2.58065169, -0.580804379, 3.48453898, 1.97267128;
+    goals_ = {pose({0.376472339, 0.814990449, 0.440521448, 0.459224361, -0.214543419, -0.385882183, 0.897254737,
+                    -0.51702292, 0.901243419, -0.432302567, 0.0295768694, 0.316201134}),
+              pose({-0.376472339, -0.814990449, 0.440521448, 0.459224361, 0.214543419, 0.385882183, 0.897254737,
+                    -0.51702292, -0.901243419, 0.432302567, 0.0295768694, 0.316201134})};
+    HandObstacle hand{Eigen::Vector3d(0.550110015, -0.303041883, 0.295307724), 0.07};
+    hand.addCapsule({Eigen::Vector3d(0.550110015, -0.303041883, 0.295307724), Eigen::Vector3d(0.418606975, -0.293607772, 0.325397916), 0.03});
+    hand.addCapsule({Eigen::Vector3d(0.550110015, -0.303041883, 0.295307724), Eigen::Vector3d(0.477735192, -0.222359005, 0.295520587), 0.025});
+    hand.addCapsule({Eigen::Vector3d(0.595297682, -0.300303313, 0.284593836), Eigen::Vector3d(0.862124854, -0.298767293, 0.289627283), 0.045});
+    obstacles_.hand = hand;
+    obstacles_.camera = Eigen::Vector3d(0.1, -1.1, 0.9);
+  }
+  // The guide's first detour from q_ (the pose goals stalled there: the arm does not move).
+  std::optional<Vec7> firstDetour(const BranchGuideConfig& config) {
+    BranchGuide guide(chain_, collision_, config, 0.15, 0.05);
+    guide.setWaypoint(pandaHome());
+    for (int k = 0; k <= 400; ++k)
+      if (std::optional<Vec7> d = guide.update(0.01 * k, q_, goals_, obstacles_)) return d;
+    return std::nullopt;
+  }
+  Vec7 q_;
+  std::vector<Pose> goals_;
+};
+
+TEST_F(GuideAboveTheHand, ADetourWhoseWayCrossesTheCamerasViewGoesByHome) {
+  const std::optional<Vec7> detour = firstDetour({});
+  ASSERT_TRUE(detour);
+  EXPECT_TRUE(detour->isApprox(pandaHome())) << detour->transpose();
+  BranchGuideConfig direct;
+  direct.via_waypoint = false;
+  const std::optional<Vec7> straight = firstDetour(direct);
+  ASSERT_TRUE(straight);
+  EXPECT_FALSE(straight->isApprox(pandaHome()));
+  EXPECT_LE((chain_.tipPose(*straight).translation() - goals_[0].translation()).norm(), direct.position_tolerance + 1e-9);
+}
+
 TEST_F(Guide, AGoalOutOfReachIsReportedOncePerCheck) {
   BranchGuide guide(chain_, collision_, {}, 0.15, 0.05);
   Pose far = chain_.tipPose(pandaHome());

@@ -32,6 +32,7 @@ void fields(ConfigFields& f, BranchGuideConfig& c) {
   f.field("angle_tolerance_deg", c.angle_tolerance_deg, 1e-3, 30);
   f.field("stall_s", c.stall_s, 0.1, 3600);
   f.field("stall_progress", c.stall_progress, 0.001, 1);
+  f.field("via_waypoint", c.via_waypoint);
 }
 
 BranchGuide::BranchGuide(const KinematicChain& chain, const CollisionModel& collision, const BranchGuideConfig& config,
@@ -210,7 +211,7 @@ BranchGuide::Decision BranchGuide::decide(const Vec7& q, const std::vector<Pose>
       return d;
     }
   // Every line tried crosses the hand or the view: by the waypoint, if the way there is clear.
-  if (waypoint_ && penalty(*waypoint_) == 0 && linePenalty(q, *waypoint_) == 0 && (q - *waypoint_).cwiseAbs().maxCoeff() > config_.arrive_rad)
+  if (config_.via_waypoint && waypoint_ && penalty(*waypoint_) == 0 && linePenalty(q, *waypoint_) == 0 && (q - *waypoint_).cwiseAbs().maxCoeff() > config_.arrive_rad)
     d.best = *waypoint_;
   return d;
 }

@@ -48,6 +48,9 @@ struct BranchGuideConfig {
   // angle_tolerance_deg), above 1 and within (1 -+ stall_progress) of where it was stall_s ago.
   double stall_s = 2.0;  // a large value (up to 3600) turns the rule off
   double stall_progress = 0.1;
+  // A detour whose joint line crosses the hand or the camera's view of it, as every one of the nearest
+  // does, goes by the waypoint (setWaypoint: home) first.
+  bool via_waypoint = true;
 };
 void fields(ConfigFields& f, BranchGuideConfig& c);
 
