@@ -176,7 +176,7 @@ TEST_F(Guide, InItsOwnThreadAStallWaitsForTheNextCheck) {
 // Recorded at the first detour of location_banana_right_below, mpc-goalset, seed 2, oracle (at 4fee92f with
 // the open gripper's clearance alone): the arm above the hand, the goal the banana's far-side standoff (both
 // flips), the camera's view of the hand between. Every nearby detour's joint line crosses the view, where
-// the MPC held 0.32 rad short for 2 s; the guide sends the arm home first.
+// the MPC held 0.32 rad short for 2 s; with line_check the guide sends the arm home first.
 class GuideAboveTheHand : public Guide {
  protected:
   GuideAboveTheHand() {
@@ -204,12 +204,13 @@ class GuideAboveTheHand : public Guide {
   std::vector<Pose> goals_;
 };
 
-TEST_F(GuideAboveTheHand, ADetourWhoseWayCrossesTheCamerasViewGoesByHome) {
-  const std::optional<Vec7> detour = firstDetour({});
+TEST_F(GuideAboveTheHand, WithTheLineCheckADetourWhoseWayCrossesTheCamerasViewGoesByHome) {
+  BranchGuideConfig checked;
+  checked.line_check = true;
+  const std::optional<Vec7> detour = firstDetour(checked);
   ASSERT_TRUE(detour);
   EXPECT_TRUE(detour->isApprox(pandaHome())) << detour->transpose();
-  BranchGuideConfig direct;
-  direct.via_waypoint = false;
+  const BranchGuideConfig direct;  // the default: the nearest detour, whatever its line
   const std::optional<Vec7> straight = firstDetour(direct);
   ASSERT_TRUE(straight);
   EXPECT_FALSE(straight->isApprox(pandaHome()));

@@ -52,19 +52,20 @@ constexpr const char* kTopLeft45 = "object: cracker_box\nholding: top\nlocation:
 
 INSTANTIATE_TEST_SUITE_P(
     StallCases, Converges,
-    // approach_s as measured at fec0f4d
+    // approach_s as measured after fec0f4d (the closed fingers' clearance)
     ::testing::Values(Case{"location_pepper_bottle_center_cap", "", "mpc", 7.45},
                       Case{"location_cracker_box_center_top", "", "mpc", 6.49},
-                      Case{"location_pepper_bottle_center_cap", "", "mpc-goalset", 9.09},  // 7.56 before the waypoint
+                      Case{"location_pepper_bottle_center_cap", "", "mpc-goalset", 7.56},  // 9.09 with branch_guide.line_check
                       Case{"top_centre_turned_45", kTopCentre45, "mpc", 6.72},  // 14.11 s without the guide
-                      Case{"top_left_turned_45", kTopLeft45, "mpc", 8.25},
+                      Case{"top_left_turned_45", kTopLeft45, "mpc", 7.91},
                       Case{"rotation_banana", "", "mpc", 4.04},  // timed out with the settling hinge on position alone
                       // the guide's stall rule waits stall_s (2 s) before its detour
                       // (10.57 s at 626ff30; 15.07 s on the portable build then, whose SIMD width samples otherwise)
                       Case{"location_pepper_bottle_right_cap", "", "mpc", 15.46, 17.0},  // IK reached it only 2 rad away
                       // The suites' one zero-attempt timeout at 1dcc66e: chasing goal-set members that came
                       // and went left the arm above the hand, where every detour's joint line crossed the
-                      // camera's view of it. Detours by home took it at 12.21 s (test_branch_guide); since
+                      // camera's view of it. Detours by home (branch_guide.line_check) took it at 12.21 s
+                      // (test_branch_guide); since
                       // the closed fingers' clearance (fec0f4d) those members, too near the little finger
                       // closed, are not offered, and it goes straight in.
                       Case{"location_banana_right_below", "", "mpc-goalset", 4.81, 10.0, 2}),

@@ -127,6 +127,7 @@ TEST_F(SweepCli, MalformedSpecsExit2NamingTheKey) {
 TEST(SweepSpec, ShippedSpecsLoad) {
   int specs = 0;
   for (const auto& e : fs::directory_iterator(std::string(HANDOVER_TEST_SCENES_DIR) + "/sweeps")) {
+    if (e.is_directory()) continue;  // a spec's own scenarios (held_out/)
     const handover::SweepSpec spec = handover::loadSweepSpec(e.path().string());
     EXPECT_FALSE(spec.points.empty()) << e.path();
     EXPECT_FALSE(spec.scenario_files.empty()) << e.path();

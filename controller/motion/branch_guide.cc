@@ -32,7 +32,7 @@ void fields(ConfigFields& f, BranchGuideConfig& c) {
   f.field("angle_tolerance_deg", c.angle_tolerance_deg, 1e-3, 30);
   f.field("stall_s", c.stall_s, 0.1, 3600);
   f.field("stall_progress", c.stall_progress, 0.001, 1);
-  f.field("via_waypoint", c.via_waypoint);
+  f.field("line_check", c.line_check);
 }
 
 BranchGuide::BranchGuide(const KinematicChain& chain, const CollisionModel& collision, const BranchGuideConfig& config,
@@ -204,6 +204,7 @@ BranchGuide::Decision BranchGuide::decide(const Vec7& q, const std::vector<Pose>
     return worst;
   };
   d.best = candidates.front().q;
+  if (!config_.line_check) return d;
   const int lines = std::min<int>(candidates.size(), kLinesTried);
   for (int i = 0; i < lines; ++i)
     if (linePenalty(q, candidates[i].q) <= candidates[i].penalty) {
@@ -211,7 +212,7 @@ BranchGuide::Decision BranchGuide::decide(const Vec7& q, const std::vector<Pose>
       return d;
     }
   // Every line tried crosses the hand or the view: by the waypoint, if the way there is clear.
-  if (config_.via_waypoint && waypoint_ && penalty(*waypoint_) == 0 && linePenalty(q, *waypoint_) == 0 && (q - *waypoint_).cwiseAbs().maxCoeff() > config_.arrive_rad)
+  if (waypoint_ && penalty(*waypoint_) == 0 && linePenalty(q, *waypoint_) == 0 && (q - *waypoint_).cwiseAbs().maxCoeff() > config_.arrive_rad)
     d.best = *waypoint_;
   return d;
 }

@@ -15,12 +15,15 @@
 // 70-78 degrees off it for 20 s, IK's solution 2 rad away on joint 1): when the TCP's error to the
 // nearest goal has stayed within `stall_progress` of itself for `stall_s` (neither fallen, nor risen as when
 // the goals move away), the guide heads for the nearest clear solution as when none is reachable.
-// The MPC follows a detour's joint goal along the straight joint line, and the camera's view of the hand
-// is a wall on it (the paper's constraint weight, 5000): of the nearest detours, the first whose line stays
-// as clear of the hand and the view as its end is taken; when none is, the arm goes by the waypoint (home)
-// first, if the way there is clear (measured, location_banana_right_below mpc-goalset seed 2: above the
-// hand, every line crossed the view; the MPC held 0.32 rad from the detour for 2 s, the occlusion cost on
-// the joint line 29666 against the joint goal's 612; by home it took the banana at 12.2 s).
+// With `line_check`: the MPC follows a detour's joint goal along the straight joint line, and the camera's
+// view of the hand is a wall on it (the paper's constraint weight, 5000): of the nearest detours, the first
+// whose line stays as clear of the hand and the view as its end is taken; when none is, the arm goes by the
+// waypoint (home) first, if the way there is clear (measured, location_banana_right_below mpc-goalset seed
+// 2 at 4fee92f: above the hand, every line crossed the view; the MPC held 0.32 rad from the detour for 2 s,
+// the occlusion cost on the joint line 29666 against the joint goal's 612; by home it took the banana at
+// 12.2 s). Off by default: on 27 held-out poses the same successes (2 of 108 episodes changed), and on
+// vision location_pepper_bottle_center_cap mpc-goalset it lost seeds 1, 2 and 4 (seed 1 cycled home and
+// back; the MPC passes lines the check calls blocked).
 #include <atomic>
 #include <memory>
 #include <optional>
@@ -48,9 +51,9 @@ struct BranchGuideConfig {
   // angle_tolerance_deg), above 1 and within (1 -+ stall_progress) of where it was stall_s ago.
   double stall_s = 2.0;  // a large value (up to 3600) turns the rule off
   double stall_progress = 0.1;
-  // A detour whose joint line crosses the hand or the camera's view of it, as every one of the nearest
-  // does, goes by the waypoint (setWaypoint: home) first.
-  bool via_waypoint = true;
+  // Detours ranked by whether their joint line crosses the hand or the camera's view of it, and by the
+  // waypoint (setWaypoint: home) first when every one of the nearest does. Off: measured no better (below).
+  bool line_check = false;
 };
 void fields(ConfigFields& f, BranchGuideConfig& c);
 

@@ -160,7 +160,7 @@ branch_guide:
   angle_tolerance_deg: 10          # standoff within 3 cm and 20 degrees)
   stall_s: 2                       # s: the TCP's error to the nearest goal (in those tolerances) not down by
   stall_progress: 0.1              # this fraction of itself: head for the nearest clear IK solution
-  via_waypoint: true               # a detour whose joint line crosses the hand or its view goes by home first
+  line_check: false                # rank detours by whether their joint line crosses the hand or its view; all do: by home first
 
 # The task state machine (Wait, Approach, Grasp, Drop).
 task:
