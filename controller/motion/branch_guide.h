@@ -21,9 +21,9 @@
 // waypoint (home) first, if the way there is clear (measured, location_banana_right_below mpc-goalset seed
 // 2 at 4fee92f: above the hand, every line crossed the view; the MPC held 0.32 rad from the detour for 2 s,
 // the occlusion cost on the joint line 29666 against the joint goal's 612; by home it took the banana at
-// 12.2 s). Off by default: on 27 held-out poses the same successes (2 of 108 episodes changed), and on
-// vision location_pepper_bottle_center_cap mpc-goalset it lost seeds 1, 2 and 4 (seed 1 cycled home and
-// back; the MPC passes lines the check calls blocked).
+// 12.2 s). Off by default: on 27 held-out poses the same successes (5 of 108 episodes changed, mpc 0.15 s
+// slower), and on vision location_pepper_bottle_center_cap mpc-goalset it lost seeds 1, 2 and 4 (seed 1
+// cycled home and back; the MPC passes lines the check calls blocked).
 #include <atomic>
 #include <memory>
 #include <optional>
