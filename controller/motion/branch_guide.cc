@@ -194,7 +194,8 @@ BranchGuide::Decision BranchGuide::decide(const Vec7& q, const std::vector<Pose>
     for (const Vec7& s : feasibility_.clearStandoffs(grasp(goal), line_in_m_, environment, table, q))
       candidates.push_back({s, penalty(s), (s - q).norm()});
   if (candidates.empty()) return d;
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+  // Stable: among equals the first found, whatever the standard library (as before the sort).
+  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
     return a.penalty != b.penalty ? a.penalty < b.penalty : a.distance < b.distance;
   });
   // The line's worst sample (its end excluded: the candidate's own penalty).

@@ -2,7 +2,7 @@
 // Whether the open gripper can sit at a TCP pose in the handover: not approaching from behind the object,
 // every point of its surface above the table top by `table_clearance` and farther than `hand_clearance`
 // from the posed hand; and, given the object's width between the pads, the fingers as they close on it
-// (sampled every `sweep_step` of width down to it) too far from the hand as well. The oracle's grasp
+// (sampled every kSweepStep of width down to it) too far from the hand as well. The oracle's grasp
 // filter and the feasibility check share it.
 #include <vector>
 
