@@ -50,6 +50,17 @@ TEST(AntipodalGrasps, CrackerBoxIsGraspedAcrossIts60mmFromAbove) {
   EXPECT_GE(top_down, 3);
 }
 
+// The least distance from the hand to the fingers of any of `grasps` closed on its object (to its width).
+double closedFingersToHand(const std::vector<GraspCandidate>& grasps, const std::vector<HandPrimitive>& hand, const Pose& T_palm) {
+  const GripperGeometry gripper;
+  double closest = 1;
+  for (const GraspCandidate& g : grasps)
+    for (double side : {1.0, -1.0})
+      for (const Eigen::Vector3d& p : gripper.fingerSurfacePoints(side, g.width, 0.015))
+        closest = std::min(closest, handDistance(hand, T_palm, g.T_base_grasp * p));
+  return closest;
+}
+
 TEST(OracleGraspSource, DropsGraspsThatWouldTouchTheHand) {
   testing_support::HandoverRig rig(testing_support::scenario("object: pepper_bottle\nholding: base\nlocation: center\napproach: {duration_s: 0}\n"));
   OracleGraspConfig config;
@@ -60,14 +71,10 @@ TEST(OracleGraspSource, DropsGraspsThatWouldTouchTheHand) {
   const GripperGeometry gripper;
   const auto hand = rig.handover->scenario().hand.posed("wrap_large");
   const Pose T_palm = rig.handover->human().palmPose();
-  for (const GraspCandidate& g : grasps) {
+  for (const GraspCandidate& g : grasps)
     for (const Eigen::Vector3d& p : gripper.surfacePoints(gripper.max_width, 0.015))
       ASSERT_GE(handDistance(hand, T_palm, g.T_base_grasp * p), config.hand_clearance - 1e-9);
-    // Closed on the object, too (the fingers sweep inward from the open gripper's surface).
-    for (double side : {1.0, -1.0})
-      for (const Eigen::Vector3d& p : gripper.fingerSurfacePoints(side, g.width, 0.015))
-        ASSERT_GE(handDistance(hand, T_palm, g.T_base_grasp * p), config.hand_clearance - 1e-9) << "grasp " << g.id;
-  }
+  EXPECT_GE(closedFingersToHand(grasps, hand, T_palm), config.hand_clearance - 1e-9);  // closed on the object, too
   // Same seed, same grasps; the noise moves them by millimetres.
   OracleGraspSource again(*rig.handover, config, 1);
   const auto repeat = again.generate(0);
@@ -86,15 +93,8 @@ TEST(OracleGraspSource, KeepsTheClosedFingersClearOfTheHand) {
   OracleGraspSource source(*rig.handover, config, 1);
   const std::vector<GraspCandidate> grasps = source.generate(0);
   ASSERT_GE(grasps.size(), 1u);  // 2 of the towel's 40 (4 when the open gripper alone was checked)
-  const GripperGeometry gripper;
   const Scenario& s = rig.handover->scenario();
-  const auto hand = s.hand.posed(s.holdingWay().grip);
-  const Pose T_palm = rig.handover->human().palmPose();
-  double closest = 1;
-  for (const GraspCandidate& g : grasps)
-    for (double side : {1.0, -1.0})
-      for (const Eigen::Vector3d& p : gripper.fingerSurfacePoints(side, g.width, 0.015))
-        closest = std::min(closest, handDistance(hand, T_palm, g.T_base_grasp * p));
+  const double closest = closedFingersToHand(grasps, s.hand.posed(s.holdingWay().grip), rig.handover->human().palmPose());
   EXPECT_GE(closest, config.hand_clearance - 1e-9);
   std::printf("%zu of %d grasps; closed fingers at least %.1f mm from the hand\n", grasps.size(), source.graspsOnObject(), closest * 1000);
 }

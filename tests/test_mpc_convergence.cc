@@ -65,9 +65,8 @@ INSTANTIATE_TEST_SUITE_P(
                       // The suites' one zero-attempt timeout at 1dcc66e: chasing goal-set members that came
                       // and went left the arm above the hand, where every detour's joint line crossed the
                       // camera's view of it. Detours by home (branch_guide.line_check) took it at 12.21 s
-                      // (test_branch_guide); since
-                      // the closed fingers' clearance (fec0f4d) those members, too near the little finger
-                      // closed, are not offered, and it goes straight in.
+                      // (test_branch_guide); since the closed fingers' clearance (fec0f4d) those members,
+                      // too near the little finger closed, are not offered, and it goes straight in.
                       Case{"location_banana_right_below", "", "mpc-goalset", 4.81, 10.0, 2}),
     [](const ::testing::TestParamInfo<Case>& i) {
       std::string n = std::string(i.param.name) + "_" + i.param.method;

@@ -69,9 +69,9 @@ class BranchGuide {
   // thread and its outcome is applied at the first update after it finished; update() itself is then
   // cheap. Without it (the simulator, lockstep mocks) checks run inside update(), as measured.
   void setAsync();
-  // A configuration clear of the hand and out of the camera's view (home): a detour whose straight
-  // joint line crosses the hand or the view goes there first (the MPC follows a joint goal along that line;
-  // it does not find the way around the view, a wall of the paper's constraint weight).
+  // A configuration clear of the hand and out of the camera's view (home): with `line_check`, a detour
+  // whose straight joint line crosses the hand or the view, as every one of the nearest does, goes there
+  // first.
   void setWaypoint(const Vec7& q) { waypoint_ = q; }
 
   void reset();

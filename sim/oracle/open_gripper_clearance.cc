@@ -8,11 +8,8 @@ OpenGripperClearance::OpenGripperClearance(const OpenGripperLimits& limits, cons
     : limits_(limits), max_width_(gripper.max_width), points_(gripper.surfacePoints(gripper.max_width, 0.015)) {
   for (const Eigen::Vector3d& p : points_) centre_ += p / static_cast<double>(points_.size());
   for (const Eigen::Vector3d& p : points_) radius_ = std::max(radius_, (p - centre_).norm());
-  for (double side : {1.0, -1.0})
-    for (const Eigen::Vector3d& p : gripper.fingerSurfacePoints(side, gripper.max_width, 0.015)) {
-      finger_points_.push_back(p);
-      finger_side_.push_back(side);
-    }
+  fingers_[0] = gripper.fingerSurfacePoints(1, gripper.max_width, 0.015);
+  fingers_[1] = gripper.fingerSurfacePoints(-1, gripper.max_width, 0.015);
 }
 
 bool OpenGripperClearance::accepts(const Pose& T, const Pose& T_palm_base, const PosedHand& hand, double width) const {
@@ -31,11 +28,11 @@ bool OpenGripperClearance::accepts(const Pose& T, const Pose& T_palm_base, const
   width = std::min(width, max_width_);
   for (double w = max_width_ - kSweepStep;; w -= kSweepStep) {
     w = std::max(w, width);
-    for (size_t i = 0; i < finger_points_.size(); ++i) {
-      Eigen::Vector3d p = finger_points_[i];
-      p.y() -= finger_side_[i] * (max_width_ - w) / 2;
-      if (hand.within(T_palm_tcp * p, limits_.hand_clearance, near)) return false;
-    }
+    const Eigen::Vector3d inward(0, (max_width_ - w) / 2, 0);
+    for (const Eigen::Vector3d& p : fingers_[0])
+      if (hand.within(T_palm_tcp * Eigen::Vector3d(p - inward), limits_.hand_clearance, near)) return false;
+    for (const Eigen::Vector3d& p : fingers_[1])
+      if (hand.within(T_palm_tcp * Eigen::Vector3d(p + inward), limits_.hand_clearance, near)) return false;
     if (w <= width) return true;
   }
 }

@@ -31,8 +31,7 @@ class OpenGripperClearance {
   OpenGripperLimits limits_;
   double max_width_;
   std::vector<Eigen::Vector3d> points_;  // the open gripper's surface, TCP frame
-  std::vector<Eigen::Vector3d> finger_points_;  // the open fingers' surfaces alone
-  std::vector<double> finger_side_;             // +1: the +y finger (closing moves it toward -y)
+  std::vector<Eigen::Vector3d> fingers_[2];  // the open fingers' surfaces alone: [0] the +y finger, [1] the -y
   Eigen::Vector3d centre_ = Eigen::Vector3d::Zero();  // a ball around them
   double radius_ = 0;
 };
