@@ -71,6 +71,12 @@ def report(root, out):
         if motion:
             md += ["### Motion statistics (location and rotation episodes): median (quartiles) of the per-episode medians", ""]
             md += motion + ["", "The paper states, without numbers: " + "; ".join(tables.paper.MOTION_CLAIMS) + ".", ""]
+            phases = tables.phase_jerk_table(by_suite)
+            if phases:
+                md += ["### TCP jerk by task phase (location and rotation episodes): median (quartiles) and mean +- "
+                       "standard error of the per-episode medians; approach: Wait and Approach once the robot moved, "
+                       "where the methods' own motion runs; grasp: the straight lines in and out; drop: to the place "
+                       "pose and home", ""] + phases + [""]
             name = f"motion_statistics_{tag}.png"
             if figures.motion(by_suite, label, out / name):
                 written.append(name)

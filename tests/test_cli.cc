@@ -261,6 +261,14 @@ TEST(Cli, BenchResumesWithoutRedoingFinishedEpisodes) {
   const nlohmann::json redone = nlohmann::json::parse(std::ifstream(episode.string()));
   EXPECT_EQ(redone["scenario"], "location_pepper_bottle_center_lying");
   EXPECT_EQ(redone["config_fingerprint"].get<std::string>().size(), 16u);
+  // The jerk per task phase: the approach always moves; a handed-over object went through grasp and drop.
+  const nlohmann::json& phases = redone["tcp_jerk_by_phase"];
+  ASSERT_TRUE(phases["approach"].is_object()) << phases.dump();
+  EXPECT_GT(phases["approach"]["samples"].get<int>(), 50);
+  EXPECT_GE(phases["approach"]["median"].get<double>(), 0.0);
+  if (redone["success"].get<bool>()) {
+    for (const char* phase : {"grasp", "drop"}) EXPECT_GT(phases[phase]["samples"].get<int>(), 0) << phase;
+  }
   // Another configuration in the same folder: refused before any episode, naming the folder.
   r = run(args + " --perception oracle");
   EXPECT_EQ(r.code, 2) << r.out;
@@ -275,6 +283,9 @@ TEST(Cli, BenchResumesWithoutRedoingFinishedEpisodes) {
   EXPECT_NE(header.find(",feasible_configurations,feasible_episodes,feasible_successes,success_rate_feasible,"
                         "human_contact_episodes,peak_contact_force_n"), std::string::npos) << header;
   EXPECT_NE(row.find(",2,2,"), row.rfind(",2,2,")) << row;
+  const std::string last = ",tcp_jerk_approach_median_mean";
+  EXPECT_EQ(header.substr(header.size() - last.size()), last) << header;
+  EXPECT_NE(row.back(), ',') << row;  // the approach jerk of both episodes
   EXPECT_TRUE(std::filesystem::exists(dir / "summary.md"));
   std::ifstream per((dir / "configurations.csv").string());
   std::getline(per, header);

@@ -43,6 +43,25 @@ TEST(MotionMetrics, MillisecondRippleDoesNotReachTheJerk) {
   EXPECT_LT(m.speed().max, 1e-6);
 }
 
+TEST(MotionMetrics, JerkByPhaseCountsOnlyThatPhasesSamples) {
+  // A cubic (jerk 6) for the first second in the approach, then a constant speed (jerk 0) in the grasp
+  // phase; nothing in the drop phase. The stencil reaches 20 ms across the switch at 1 s.
+  MotionMetrics m;
+  for (int k = 0; k <= 2000; ++k) {
+    const double t = k * 0.001;
+    const bool cubic = t <= 1.0;
+    m.add(Eigen::Vector3d(cubic ? t * t * t : 1 + 3 * (t - 1), 0, 0), cubic ? MotionPhase::kApproach : MotionPhase::kGrasp);
+  }
+  const Stats approach = m.jerk(MotionPhase::kApproach), grasp = m.jerk(MotionPhase::kGrasp);
+  EXPECT_EQ(approach.count, 99);  // samples 2..100 of 201
+  EXPECT_EQ(grasp.count, 98);     // 101..198
+  EXPECT_NEAR(approach.median, 6.0, 1e-6);
+  EXPECT_LT(grasp.median, 1e-6);
+  EXPECT_GT(grasp.max, 1.0);  // the samples whose stencil reaches back over the switch
+  EXPECT_EQ(m.jerk(MotionPhase::kDrop).count, 0);
+  EXPECT_EQ(m.jerk().count, approach.count + grasp.count);
+}
+
 TEST(MotionMetrics, TooFewSamplesGiveEmptyStatistics) {
   const MotionMetrics m = sampled(0.02, [](double t) { return Eigen::Vector3d(t, 0, 0); });  // 3 samples used
   EXPECT_EQ(m.speed().count, 1);

@@ -11,6 +11,21 @@ nlohmann::json statsJson(const Stats& s) {
 
 nlohmann::json orNull(double v) { return v >= 0 ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
+// Per phase: its statistics and sample count, or null for a phase the episode never moved in.
+nlohmann::json jerkByPhase(const EpisodeResult& r) {
+  nlohmann::json j = nlohmann::json::object();
+  for (int p = 0; p < kMotionPhases; ++p) {
+    const Stats& s = r.tcp_jerk_by_phase[p];
+    nlohmann::json v = nullptr;
+    if (s.count > 0) {
+      v = statsJson(s);
+      v["samples"] = s.count;
+    }
+    j[motionPhaseName(static_cast<MotionPhase>(p))] = v;
+  }
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json toJson(const EpisodeResult& r, bool timing) {
@@ -39,6 +54,7 @@ nlohmann::json toJson(const EpisodeResult& r, bool timing) {
       {"tcp_speed", statsJson(r.tcp_speed)},
       {"tcp_acc", statsJson(r.tcp_acc)},
       {"tcp_jerk", statsJson(r.tcp_jerk)},
+      {"tcp_jerk_by_phase", jerkByPhase(r)},
       {"min_hand_distance_m", r.min_hand_distance_m},
       {"occluded_fraction", r.occluded_fraction},
       {"sim_time_s", r.sim_time_s},

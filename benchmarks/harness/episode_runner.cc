@@ -88,6 +88,17 @@ void checkClearOfRobotAtHome(const Scenario& scenario, const KinematicChain& cha
   checkApproachClear(scenario, spheres, links);
 }
 
+MotionPhase motionPhase(TaskState s) {
+  switch (s) {
+    case TaskState::kWait:
+    case TaskState::kApproach: return MotionPhase::kApproach;
+    case TaskState::kGraspForward:
+    case TaskState::kGraspClose:
+    case TaskState::kGraspRetreat: return MotionPhase::kGrasp;
+    default: return MotionPhase::kDrop;
+  }
+}
+
 }  // namespace
 
 void checkScenarioClearOfRobot(const Scenario& scenario) {
@@ -224,7 +235,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
     if (task.state() == TaskState::kApproach) approach_ticks.push_back(k);
     // Metrics, from the robot's first move on.
     const bool working = task.times().approach_started >= 0;
-    if (working) motion.add(robot.tcpPoseTruth().translation());
+    if (working) motion.add(robot.tcpPoseTruth().translation(), motionPhase(task.state()));
     const bool distance_tick = working && k % 10 == 0, occlusion_tick = k % tracking_every == 0;
     if (distance_tick || occlusion_tick) updateRobotSpheres(state.q);
     const Pose T_palm = handover->human().palmPose();
@@ -302,6 +313,7 @@ EpisodeResult runEpisode(const Scenario& scenario, const std::string& method_nam
   result.tcp_speed = motion.speed();
   result.tcp_acc = motion.acceleration();
   result.tcp_jerk = motion.jerk();
+  for (int p = 0; p < kMotionPhases; ++p) result.tcp_jerk_by_phase[p] = motion.jerk(static_cast<MotionPhase>(p));
   result.min_hand_distance_m = std::isfinite(min_hand_distance) ? min_hand_distance : -1;
   result.occluded_fraction = occlusion_checks ? static_cast<double>(occluded) / occlusion_checks : 0;
   result.events = handover->monitor().events();

@@ -10,11 +10,13 @@
 // Success: the human released the object to the gripper, and the robot carried it to the place pose and
 // opened there without dropping it. Failures: hand_contact (any robot-human contact), object_drop (it
 // fell before being placed), no_grasp (a hand presented with no usable grasp for no_grasp_s), timeout.
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "benchmarks/harness/episode_config.h"
+#include "benchmarks/harness/motion_metrics.h"
 #include "benchmarks/harness/stats.h"
 #include "perception/rgbd_frame.h"
 #include "sim/scenario/handover_events.h"
@@ -60,6 +62,7 @@ struct EpisodeResult {
   double execution_time_s = -1, planning_time_s = 0;
   int grasp_attempts = 0;
   Stats tcp_speed, tcp_acc, tcp_jerk;  // m/s, m/s^2, m/s^3 while the robot works (from Approach on)
+  std::array<Stats, kMotionPhases> tcp_jerk_by_phase;  // the same jerk per MotionPhase (count 0: none)
   double min_hand_distance_m = 0;      // robot collision spheres to the hand's surface
   double occluded_fraction = 0;        // body-tracking frames with the camera-palm line blocked by the robot
   std::vector<HandoverEvent> events;

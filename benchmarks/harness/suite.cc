@@ -72,6 +72,7 @@ struct Aggregate {
   int contact_episodes = 0;   // with any robot-human contact
   double peak_force_n = 0;    // the largest robot-human contact force of any episode
   std::vector<double> approach, total, jerk_median, speed_median, min_distance, occluded;
+  std::vector<double> approach_jerk_median;  // episodes that moved in Approach (files before it: none)
   std::map<std::string, int> failures;
   void add(const nlohmann::json& r, bool feasible) {
     ++episodes;
@@ -79,6 +80,11 @@ struct Aggregate {
     feasible_successes += feasible && r["success"].get<bool>();
     // Keys and types were checked (episodeRequiredKeys) when the file was read back.
     jerk_median.push_back(numberOrNan(r["tcp_jerk"]["median"]));
+    if (const auto phases = r.find("tcp_jerk_by_phase"); phases != r.end() && phases->is_object()) {
+      const auto approach_phase = phases->find("approach");
+      if (approach_phase != phases->end() && approach_phase->is_object() && approach_phase->contains("median"))
+        if (const double v = numberOrNan((*approach_phase)["median"]); std::isfinite(v)) approach_jerk_median.push_back(v);
+    }
     speed_median.push_back(numberOrNan(r["tcp_speed"]["median"]));
     min_distance.push_back(numberOrNan(r["min_hand_distance_m"]));
     occluded.push_back(numberOrNan(r["occluded_fraction"]));
@@ -176,7 +182,7 @@ void writeSummaries(const SuiteOptions& o, const std::vector<Config>& configs, c
                     "occluded_fraction_mean,failures,feasible_configurations,feasible_episodes,feasible_successes,"
                     "success_rate_feasible,human_contact_episodes,peak_contact_force_n,success_rate_ci95_low,success_rate_ci95_high,"
                     "approach_time_mean_ci95_low_s,approach_time_mean_ci95_high_s,total_time_mean_ci95_low_s,"
-                    "total_time_mean_ci95_high_s\n";
+                    "total_time_mean_ci95_high_s,tcp_jerk_approach_median_mean\n";
   std::string md = "# " + o.suite + " suite\n\nUp to " + std::to_string(o.max_trials) + " trials per configuration, until " +
                    std::to_string(o.successes) + " successes. Times over successful episodes (mean +- std), from the "
                    "moment the human's hand reaches the handover pose; in brackets, 95% intervals of a bootstrap over "
@@ -184,7 +190,8 @@ void writeSummaries(const SuiteOptions& o, const std::vector<Config>& configs, c
                    "has a clear IK solution at its standoff and on the line in (`handover feasibility`); failures on "
                    "the others count as infeasible.\n\n"
                    "| method | success | feasible: success | approach time (s) | total time (s) | TCP speed median (m/s) | jerk median (m/s^3) | "
-                   "min hand distance (m) | occluded | human contacts (peak N) | failures |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+                   "approach jerk median (m/s^3) | min hand distance (m) | occluded | human contacts (peak N) | failures |\n"
+                   "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& name : o.methods) {
     const auto it = by_method.find(name);
     if (it == by_method.end()) continue;
@@ -202,13 +209,13 @@ void writeSummaries(const SuiteOptions& o, const std::vector<Config>& configs, c
            std::to_string(a.feasible_successes) + "," + fmt(feasible_rate, 3) + "," + std::to_string(a.contact_episodes) +
            "," + fmt(a.peak_force_n, 1) + "," + fmt(ci.success_rate.low, 3) + "," + fmt(ci.success_rate.high, 3) + "," +
            fmt(ci.approach_mean_s.low) + "," + fmt(ci.approach_mean_s.high) + "," + fmt(ci.total_mean_s.low) + "," +
-           fmt(ci.total_mean_s.high) + "\n";
+           fmt(ci.total_mean_s.high) + "," + fmt(mean(a.approach_jerk_median), 3) + "\n";
     md += "| " + name + " | " + fmt(100 * rate, 1) + "% (" + std::to_string(a.successes) + "/" + std::to_string(a.episodes) +
           ") " + interval(ci.success_rate, 100, 1) + " | " + fmt(100 * feasible_rate, 1) + "% (" + std::to_string(a.feasible_successes) + "/" +
           std::to_string(a.feasible_episodes) + " in " + std::to_string(a.feasible_configs) + "/" + std::to_string(a.configs) +
           " configurations) | " + fmt(mean(a.approach)) + " +- " + fmt(stddev(a.approach)) + " " + interval(ci.approach_mean_s) +
           " | " + fmt(mean(a.total)) + " +- " + fmt(stddev(a.total)) + " " + interval(ci.total_mean_s) + " | " + fmt(mean(a.speed_median), 3) + " | " + fmt(mean(a.jerk_median), 3) + " | " +
-          fmt(mean(a.min_distance), 3) + " | " + fmt(mean(a.occluded), 3) + " | " + std::to_string(a.contact_episodes) +
+          fmt(mean(a.approach_jerk_median), 3) + " | " + fmt(mean(a.min_distance), 3) + " | " + fmt(mean(a.occluded), 3) + " | " + std::to_string(a.contact_episodes) +
           (a.contact_episodes ? " (" + fmt(a.peak_force_n, 1) + ")" : "") + " | " + failures + " |\n";
   }
   writeComparison(o, samples, md);

@@ -33,6 +33,9 @@ class Episode:
     protocol: str = "paper"  # files from before the protocols existed are the paper's
     execution_s: float = float("nan")  # HandoverSim's times: simulated to success, under its protocol
     planning_s: float = float("nan")   # the robot's wall-clock compute
+    # The jerk median per task phase (approach, grasp, drop); NaN for a phase not moved in, or a file from
+    # before the phases were recorded.
+    phase_jerk_median: tuple = (float("nan"),) * 3
 
 
 def _get(data, path, key, kind):
@@ -56,6 +59,24 @@ def _get(data, path, key, kind):
     if kind is list and not isinstance(node, list):
         raise ReportError(f"{path}: key '{key}' is not a list")
     return node
+
+
+PHASES = ("approach", "grasp", "drop")
+
+
+def _phase_jerks(data, path):
+    phases = data.get("tcp_jerk_by_phase")
+    if phases is None:
+        return (float("nan"),) * len(PHASES)
+    if not isinstance(phases, dict):
+        raise ReportError(f"{path}: key 'tcp_jerk_by_phase' is not an object")
+    out = []
+    for p in PHASES:
+        if phases.get(p) is None:
+            out.append(float("nan"))
+        else:
+            out.append(_get(phases, path, f"{p}/median", float))
+    return tuple(out)
 
 
 def suite_of(scenario):
@@ -87,7 +108,8 @@ def read_episode(path):
         human_contacts=len(_get(data, path, "robot_human_contacts", list)), version=str(data.get("version", "")),
         protocol=_get(data, path, "protocol", str) if "protocol" in data else "paper",
         execution_s=_get(data, path, "execution_time_s", float) if "execution_time_s" in data else float("nan"),
-        planning_s=_get(data, path, "planning_time_s", float) if "planning_time_s" in data else float("nan"))
+        planning_s=_get(data, path, "planning_time_s", float) if "planning_time_s" in data else float("nan"),
+        phase_jerk_median=_phase_jerks(data, path))
 
 
 def read_tree(root):

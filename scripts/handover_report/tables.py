@@ -5,6 +5,7 @@ import math
 import numpy as np
 
 from . import bootstrap, grouping, paper
+from .episodes import PHASES
 
 
 def pct(x):
@@ -156,3 +157,29 @@ def motion_table(by_suite):
         eps = per_method[m]
         lines.append(f"| {m} | {len(eps)} | {q([e.speed_median for e in eps])} | {q([e.acc_median for e in eps])} | {q([e.jerk_median for e in eps])} |")
     return lines
+
+
+def phase_jerk_table(by_suite):
+    """Per method, over the location and rotation episodes: the per-episode jerk medians of each task phase,
+    median (quartiles) and mean +- standard error; empty without phase data (files from before it)."""
+    per_method = collections.defaultdict(list)
+    for s in ("location", "rotation"):
+        for m, by_scenario in by_suite.get(s, {}).items():
+            per_method[m].extend(_episodes(by_scenario))
+    rows = []
+    for m in grouping.methods_in(per_method):
+        cells = []
+        for i in range(len(PHASES)):
+            v = np.array([e.phase_jerk_median[i] for e in per_method[m]])
+            v = v[np.isfinite(v)]
+            if len(v) == 0:
+                cells.append("")
+                continue
+            a = np.percentile(v, [25, 50, 75])
+            se = v.std(ddof=1) / math.sqrt(len(v)) if len(v) > 1 else math.nan
+            cells.append(f"{a[1]:.3f} ({a[0]:.3f}-{a[2]:.3f}); {v.mean():.3f} +- {se:.3f} (n {len(v)})")
+        if any(cells):
+            rows.append(f"| {m} | " + " | ".join(cells) + " |")
+    if not rows:
+        return []
+    return ["| method | " + " | ".join(f"{p} jerk (m/s^3)" for p in PHASES) + " |", "|---" * (len(PHASES) + 1) + "|"] + rows

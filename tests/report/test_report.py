@@ -139,6 +139,29 @@ class Report(unittest.TestCase):
         self.assertTrue((self.out / "systematic_evaluation_oracle_handoversim.png").exists())
         self.assertIn("| mpc | 2 | 83.3% (5/6)", md, "the paper-protocol episodes are counted apart")
 
+    def test_the_jerk_by_phase_table_reads_each_phase_and_skips_files_without_it(self):
+        # mpc's six fixture episodes have no phases (files from before them); three more have approach jerk
+        # medians 1, 2, 3 and a grasp phase of 0.5, no drop.
+        for seed, jerk in ((11, 1.0), (12, 2.0), (13, 3.0)):
+            data = episode("location_banana_left_end", "mpc", seed, True, 4.0)
+            data["tcp_jerk_by_phase"] = {"approach": {"median": jerk, "samples": 300}, "grasp": {"median": 0.5, "samples": 80},
+                                         "drop": None}
+            write(self.root / "location", data)
+        r = run_report(self.root, self.out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        md = (self.out / "report.md").read_text()
+        self.assertIn("### TCP jerk by task phase", md)
+        # Median 2 (quartiles 1.5-2.5), mean 2 +- 1/sqrt(3); grasp 0.5 +- 0; no drop cell; yang2021 has no row.
+        self.assertIn("| mpc | 2.000 (1.500-2.500); 2.000 +- 0.577 (n 3) | 0.500 (0.500-0.500); 0.500 +- 0.000 (n 3) |  |", md)
+        self.assertNotRegex(md, r"\| yang2021 \| [0-9.]+ \([0-9.-]+\); ")
+        bad = episode("location_banana_left_end", "mpc", 14, True, 4.0)
+        bad["tcp_jerk_by_phase"] = {"approach": {"mean": 1.0}}
+        path = write(self.root / "location", bad)
+        r = run_report(self.root, self.out)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn(str(path), r.stderr)
+        self.assertIn("approach/median", r.stderr)
+
     def test_a_malformed_episode_exits_2_naming_the_file_and_the_key(self):
         bad = episode("location_banana_left_end", "mpc", 9, True, 4.0)
         del bad["tcp_jerk"]
