@@ -77,6 +77,8 @@ def report(root, out):
                        "standard error of the per-episode medians; approach: Wait and Approach once the robot moved, "
                        "where the methods' own motion runs; grasp: the straight lines in and out; drop: to the place "
                        "pose and home", ""] + phases + [""]
+                md += ["Paired differences of the mean per-episode jerk median (95% bootstrap over the configurations "
+                       "both ran):", ""] + tables.jerk_difference_table(by_suite) + [""]
             name = f"motion_statistics_{tag}.png"
             if figures.motion(by_suite, label, out / name):
                 written.append(name)

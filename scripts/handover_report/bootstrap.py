@@ -71,3 +71,27 @@ def difference(groups_a, groups_b, seed=1, resamples=RESAMPLES):
     point = [float(x[0] - y[0]) for x, y in zip(a.figures(), b.figures())]
     draw = _draws(len(groups_a), seed, resamples)
     return point, [_interval(x - y) for x, y in zip(a.figures(draw), b.figures(draw))]
+
+
+def _mean_of(groups, value):
+    """Per configuration: the sum and the count of the finite `value(e)` of its episodes."""
+    sums, counts = [], []
+    for g in groups:
+        v = [value(e) for e in g if math.isfinite(value(e))]
+        sums.append(sum(v))
+        counts.append(len(v))
+    return np.array(sums, dtype=float), np.array(counts, dtype=float)
+
+
+def mean_difference(groups_a, groups_b, value, seed=1, resamples=RESAMPLES):
+    """The pooled mean of value(episode) over a's episodes minus b's, paired by configuration (as
+    difference): point estimate and 95% interval; NaN where either has no finite value."""
+    if len(groups_a) != len(groups_b):
+        raise ValueError("mean_difference: the methods hold different configurations")
+    if not groups_a:
+        return math.nan, (math.nan, math.nan)
+    (sa, na), (sb, nb) = _mean_of(groups_a, value), _mean_of(groups_b, value)
+    draw = np.vstack([np.arange(len(groups_a))[None, :], _draws(len(groups_a), seed, resamples)])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        d = sa[draw].sum(1) / na[draw].sum(1) - sb[draw].sum(1) / nb[draw].sum(1)
+    return float(d[0]), _interval(d[1:])

@@ -183,3 +183,33 @@ def phase_jerk_table(by_suite):
     if not rows:
         return []
     return ["| method | " + " | ".join(f"{p} jerk (m/s^3)" for p in PHASES) + " |", "|---" * (len(PHASES) + 1) + "|"] + rows
+
+
+# The pairs behind the paper's jerk claims: the goal set smoothest, the MPC smoother than the baseline.
+JERK_PAIRS = (("mpc-goalset", "mpc"), ("mpc-goalset", "yang2021"), ("mpc", "yang2021"))
+
+
+def jerk_difference_table(by_suite):
+    """Paired differences of the mean per-episode jerk median (whole episode, then each phase) over the
+    location and rotation configurations both methods ran."""
+    by_method = collections.defaultdict(dict)
+    for s in ("location", "rotation"):
+        for m, by_scenario in by_suite.get(s, {}).items():
+            by_method[m].update(by_scenario)
+    values = [("episode", lambda e: e.jerk_median)] + [
+        (p, (lambda i: lambda e: e.phase_jerk_median[i])(i)) for i, p in enumerate(PHASES)]
+    lines = []
+    for a, b in JERK_PAIRS:
+        if a not in by_method or b not in by_method:
+            continue
+        shared = grouping.shared_scenarios(by_method[a], by_method[b])
+        ga, gb = grouping.configurations(by_method[a], shared), grouping.configurations(by_method[b], shared)
+        cells = []
+        for _, value in values:
+            point, (lo, hi) = bootstrap.mean_difference(ga, gb, value)
+            cells.append("" if not math.isfinite(point) else f"{point:+.3f} [{lo:+.3f}, {hi:+.3f}]")
+        lines.append(f"| {a} - {b} | {len(shared)} | " + " | ".join(cells) + " |")
+    if not lines:
+        return []
+    return ["| difference | configurations | " + " | ".join(f"{n} jerk (m/s^3)" for n, _ in values) + " |",
+            "|---" * (len(values) + 2) + "|"] + lines

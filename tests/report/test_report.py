@@ -154,6 +154,9 @@ class Report(unittest.TestCase):
         # Median 2 (quartiles 1.5-2.5), mean 2 +- 1/sqrt(3); grasp 0.5 +- 0; no drop cell; yang2021 has no row.
         self.assertIn("| mpc | 2.000 (1.500-2.500); 2.000 +- 0.577 (n 3) | 0.500 (0.500-0.500); 0.500 +- 0.000 (n 3) |  |", md)
         self.assertNotRegex(md, r"\| yang2021 \| [0-9.]+ \([0-9.-]+\); ")
+        # Whole-episode jerk: mpc 0.5 in every episode, yang2021 1.0: -0.5 exactly; no approach pair (yang2021
+        # has no phases).
+        self.assertIn("| mpc - yang2021 | 2 | -0.500 [-0.500, -0.500] |  |", md)
         bad = episode("location_banana_left_end", "mpc", 14, True, 4.0)
         bad["tcp_jerk_by_phase"] = {"approach": {"mean": 1.0}}
         path = write(self.root / "location", bad)
