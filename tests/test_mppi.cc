@@ -348,5 +348,34 @@ TEST_F(MppiTest, ATermSwitchedOffByNameIsNotBuilt) {
   EXPECT_THROW(setTermEnabled(costs, "no_such_term", false), std::invalid_argument);
 }
 
+// A term adding one per step, on both paths.
+class OnePerStep final : public CostTermT<OnePerStep> {
+ public:
+  OnePerStep() : CostTermT("one_per_step") {}
+  template <typename V, typename S>
+  void eval(const StepKinematics<V>&, const PreparedGoals<S>&, V& cost) const { cost = cost + S(1); }
+};
+
+TEST_F(MppiTest, AnAddedTermCountsInEveryParticlesCost) {
+  MppiConfig config;
+  config.particles = 64;
+  Mppi plain(chain_, collision_, config), more(chain_, collision_, config);
+  more.addTerm(std::make_unique<OnePerStep>());
+  ASSERT_EQ(more.terms().size(), plain.terms().size() + 1);
+  EXPECT_EQ(more.terms().back()->name(), "one_per_step");
+  const MpcGoals goals = everything(chain_.tipPose(pandaHome()) * Eigen::Translation3d(0.1, 0.1, 0.1));
+  plain.iterate(pandaHome(), Vec7::Zero(), goals);
+  more.iterate(pandaHome(), Vec7::Zero(), goals);
+  // The same constant on every particle leaves the weights, so the sampled actions agree; each cost is up
+  // by one per horizon step.
+  for (int p : {0, 5, 63}) {
+    EXPECT_NEAR(more.referenceCost(p, pandaHome(), Vec7::Zero(), goals, nullptr) -
+                    plain.referenceCost(p, pandaHome(), Vec7::Zero(), goals, nullptr),
+                plain.horizon(), 1e-6) << p;
+    EXPECT_NEAR(more.particleCosts()[p] - plain.particleCosts()[p], plain.horizon(), 1e-2 + 1e-6 * plain.particleCosts()[p]) << p;  // float lanes
+  }
+  EXPECT_THROW(more.addTerm(nullptr), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace handover

@@ -115,6 +115,70 @@ void BM_MppiIterationMovingPlanWithout(benchmark::State& state) {
 }
 BENCHMARK(BM_MppiIterationMovingPlanWithout)->DenseRange(0, static_cast<int>(costTermNames().size()) - 1)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
 
+// A copy of a term whose cost is thrown away while `on`: the plan stays what it would be without it.
+class ShadowTerm final : public CostTerm {
+ public:
+  explicit ShadowTerm(const CostTerm& term) : term_(term), name_(term.name() + " (copy)") {}
+  const std::string& name() const override { return name_; }
+  void add(const StepKinematics<simd::vf>& k, const PreparedGoals<float>& g, simd::vf&) const override {
+    if (!on) return;
+    simd::vf discarded{};
+    term_.add(k, g, discarded);
+    benchmark::DoNotOptimize(discarded);
+  }
+  void add(const StepKinematics<double>& k, const PreparedGoals<double>& g, double&) const override {
+    double discarded = 0;
+    if (on) term_.add(k, g, discarded);
+    benchmark::DoNotOptimize(discarded);
+  }
+  bool on = false;
+
+ private:
+  const CostTerm& term_;
+  std::string name_;
+};
+
+// Each term's cost inside the moving plan's iteration (range(0): its index in costTermNames()): iterations
+// with a discarded copy of the term and without it, alternated, the same plan either way; term_us and
+// term_steps (in the unit measured beside it) are the difference per iteration. Unlike ...Without/N it
+// leaves the plan, and so every other term's culling, as it is; the copy finds the sphere centres that the
+// term itself computed, so a collision term's share of them is not in its figure. The time shown is both
+// iterations together.
+void BM_CostTermInPlace(benchmark::State& state) {
+  Problem p;
+  MppiConfig config;
+  Mppi mppi(p.chain, p.collision, config);
+  const auto proposer = lineProposer(p.chain, config.dt);
+  const Vec7 q = pandaHome(), dq = Vec7::Zero();
+  for (int i = 0; i < 50; ++i) {
+    mppi.propose(proposer(q, dq, p.goals));
+    mppi.iterate(q, dq, p.goals);
+  }
+  auto copy = std::make_unique<ShadowTerm>(*mppi.terms().at(state.range(0)));
+  ShadowTerm& shadow = *copy;
+  mppi.addTerm(std::move(copy));
+  LocalYardstick unit;
+  double with = 0, without = 0;
+  using Clock = std::chrono::steady_clock;
+  for (auto _ : state) {
+    shadow.on = false;
+    const auto t0 = Clock::now();
+    mppi.iterate(q, dq, p.goals);
+    const auto t1 = Clock::now();
+    shadow.on = true;
+    mppi.iterate(q, dq, p.goals);
+    const auto t2 = Clock::now();
+    without += std::chrono::duration<double>(t1 - t0).count();
+    with += std::chrono::duration<double>(t2 - t1).count();
+    unit.between(state);
+  }
+  const double per_iteration = (with - without) / static_cast<double>(state.iterations());
+  state.counters["term_us"] = per_iteration * 1e6;
+  if (unit.seconds() > 0) state.counters["term_steps"] = per_iteration / unit.seconds();
+  state.SetLabel(shadow.name());
+}
+BENCHMARK(BM_CostTermInPlace)->DenseRange(0, static_cast<int>(costTermNames().size()) - 1)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
+
 // The iteration with every cost term switched off: sampling, kinematics and the update, the floor under
 // the terms.
 void BM_MppiIterationNoTerms(benchmark::State& state) {

@@ -23,6 +23,8 @@ class LocalYardstick {
     steps_ += 400;
     state.ResumeTiming();
   }
+  // Seconds per yardstick step so far (0 before the first measurement).
+  double seconds() const { return steps_ > 0 ? seconds_ / static_cast<double>(steps_) : 0.0; }
   void report(benchmark::State& state) const {
     if (steps_ > 0) state.counters["yardstick_s"] = seconds_ / static_cast<double>(steps_);
   }

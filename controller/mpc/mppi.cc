@@ -95,6 +95,11 @@ void Mppi::propose(std::vector<Vec7> accelerations) {
   proposal_ = std::move(accelerations);
 }
 
+void Mppi::addTerm(std::unique_ptr<CostTerm> term) {
+  if (!term) throw std::invalid_argument("Mppi::addTerm: null term");
+  terms_.push_back(std::move(term));
+}
+
 void Mppi::shift() {
   proposal_.clear();
   std::rotate(mean_.begin(), mean_.begin() + 1, mean_.end());

@@ -36,6 +36,10 @@ class Mppi {
   // particle's place, so without one nothing changes. Throws std::invalid_argument for a wrong length.
   void propose(std::vector<Vec7> accelerations);
 
+  // One more term after the configured ones (e.g. a benchmark's copy of one that discards its cost, to
+  // time that term inside the iteration). Throws std::invalid_argument for a null term.
+  void addTerm(std::unique_ptr<CostTerm> term);
+
   int horizon() const { return static_cast<int>(config_.dt.size()); }
   int numBlocks() const { return blocks_; }
   const std::vector<Vec7>& mean() const { return mean_; }
