@@ -5,7 +5,6 @@
 //   j_i = (p_{i+2} - 2 p_{i+1} + 2 p_{i-1} - p_{i-2}) / 2h^3,   h = 10 ms,
 // which removes the servo's millisecond ripple without smoothing the motion itself. Each sample carries
 // the task's phase, so the jerk can also be read per phase (where the methods differ: the approach).
-#include <array>
 #include <vector>
 
 #include "benchmarks/harness/stats.h"

@@ -80,11 +80,9 @@ struct Aggregate {
     feasible_successes += feasible && r["success"].get<bool>();
     // Keys and types were checked (episodeRequiredKeys) when the file was read back.
     jerk_median.push_back(numberOrNan(r["tcp_jerk"]["median"]));
-    if (const auto phases = r.find("tcp_jerk_by_phase"); phases != r.end() && phases->is_object()) {
-      const auto approach_phase = phases->find("approach");
-      if (approach_phase != phases->end() && approach_phase->is_object() && approach_phase->contains("median"))
-        if (const double v = numberOrNan((*approach_phase)["median"]); std::isfinite(v)) approach_jerk_median.push_back(v);
-    }
+    static const nlohmann::json::json_pointer approach_jerk("/tcp_jerk_by_phase/approach/median");
+    if (r.contains(approach_jerk))
+      if (const double v = numberOrNan(r.at(approach_jerk)); std::isfinite(v)) approach_jerk_median.push_back(v);
     speed_median.push_back(numberOrNan(r["tcp_speed"]["median"]));
     min_distance.push_back(numberOrNan(r["min_hand_distance_m"]));
     occluded.push_back(numberOrNan(r["occluded_fraction"]));

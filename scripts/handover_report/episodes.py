@@ -9,6 +9,10 @@ import pathlib
 from dataclasses import dataclass
 
 
+# The task phases of an episode's tcp_jerk_by_phase, in its order.
+PHASES = ("approach", "grasp", "drop")
+
+
 class ReportError(Exception):
     """Bad input: names the file and the key."""
 
@@ -35,7 +39,7 @@ class Episode:
     planning_s: float = float("nan")   # the robot's wall-clock compute
     # The jerk median per task phase (approach, grasp, drop); NaN for a phase not moved in, or a file from
     # before the phases were recorded.
-    phase_jerk_median: tuple = (float("nan"),) * 3
+    phase_jerk_median: tuple = (float("nan"),) * len(PHASES)
 
 
 def _get(data, path, key, kind):
@@ -59,9 +63,6 @@ def _get(data, path, key, kind):
     if kind is list and not isinstance(node, list):
         raise ReportError(f"{path}: key '{key}' is not a list")
     return node
-
-
-PHASES = ("approach", "grasp", "drop")
 
 
 def _phase_jerks(data, path):

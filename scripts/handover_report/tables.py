@@ -34,6 +34,15 @@ def _episodes(by_scenario):
     return [e for s in sorted(by_scenario) for e in by_scenario[s]]
 
 
+def _motion_episodes(by_suite):
+    """Per method, the location and rotation episodes (the motion statistics' sample)."""
+    per_method = collections.defaultdict(list)
+    for s in ("location", "rotation"):
+        for m, by_scenario in by_suite.get(s, {}).items():
+            per_method[m].extend(_episodes(by_scenario))
+    return per_method
+
+
 def method_table(suite, by_method):
     lines = ["| method | configurations | success | approach time (s) | total time (s) | jerk median (m/s^3) | human contacts | failures | paper: success, approach, total |",
              "|---|---|---|---|---|---|---|---|---|"]
@@ -141,10 +150,7 @@ def handoversim_table(by_method):
 
 def motion_table(by_suite):
     """Per method, over the location and rotation episodes: quartiles of the per-episode medians."""
-    per_method = collections.defaultdict(list)
-    for s in ("location", "rotation"):
-        for m, by_scenario in by_suite.get(s, {}).items():
-            per_method[m].extend(_episodes(by_scenario))
+    per_method = _motion_episodes(by_suite)
     if not per_method:
         return []
     lines = ["| method | episodes | TCP speed (m/s) | TCP acceleration (m/s^2) | TCP jerk (m/s^3) |", "|---|---|---|---|---|"]
@@ -162,10 +168,7 @@ def motion_table(by_suite):
 def phase_jerk_table(by_suite):
     """Per method, over the location and rotation episodes: the per-episode jerk medians of each task phase,
     median (quartiles) and mean +- standard error; empty without phase data (files from before it)."""
-    per_method = collections.defaultdict(list)
-    for s in ("location", "rotation"):
-        for m, by_scenario in by_suite.get(s, {}).items():
-            per_method[m].extend(_episodes(by_scenario))
+    per_method = _motion_episodes(by_suite)
     rows = []
     for m in grouping.methods_in(per_method):
         cells = []
