@@ -77,7 +77,7 @@ def _mean_of(groups, value):
     """Per configuration: the sum and the count of the finite `value(e)` of its episodes."""
     sums, counts = [], []
     for g in groups:
-        v = [value(e) for e in g if math.isfinite(value(e))]
+        v = [x for x in map(value, g) if math.isfinite(x)]
         sums.append(sum(v))
         counts.append(len(v))
     return np.array(sums, dtype=float), np.array(counts, dtype=float)

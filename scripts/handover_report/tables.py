@@ -34,13 +34,18 @@ def _episodes(by_scenario):
     return [e for s in sorted(by_scenario) for e in by_scenario[s]]
 
 
-def _motion_episodes(by_suite):
-    """Per method, the location and rotation episodes (the motion statistics' sample)."""
-    per_method = collections.defaultdict(list)
+def _motion_scenarios(by_suite):
+    """Per method, its location and rotation episodes by scenario (the motion statistics' sample)."""
+    per_method = collections.defaultdict(dict)
     for s in ("location", "rotation"):
         for m, by_scenario in by_suite.get(s, {}).items():
-            per_method[m].extend(_episodes(by_scenario))
+            per_method[m].update(by_scenario)
     return per_method
+
+
+def _motion_episodes(by_suite):
+    """Per method, the motion statistics' episodes in one list."""
+    return {m: _episodes(by_scenario) for m, by_scenario in _motion_scenarios(by_suite).items()}
 
 
 def method_table(suite, by_method):
@@ -195,10 +200,7 @@ JERK_PAIRS = (("mpc-goalset", "mpc"), ("mpc-goalset", "yang2021"), ("mpc", "yang
 def jerk_difference_table(by_suite):
     """Paired differences of the mean per-episode jerk median (whole episode, then each phase) over the
     location and rotation configurations both methods ran."""
-    by_method = collections.defaultdict(dict)
-    for s in ("location", "rotation"):
-        for m, by_scenario in by_suite.get(s, {}).items():
-            by_method[m].update(by_scenario)
+    by_method = _motion_scenarios(by_suite)
     values = [("episode", lambda e: e.jerk_median)] + [
         (p, (lambda i: lambda e: e.phase_jerk_median[i])(i)) for i, p in enumerate(PHASES)]
     lines = []
