@@ -10,6 +10,7 @@
 #include "controller/common/scenes_dir.h"
 #include "controller/common/input_error.h"
 #include "controller/mpc/cost_factory.h"
+#include "controller/mpc/costs/self_collision_cost.h"
 #include "controller/mpc/mppi.h"
 #include "controller/robot/panda_constants.h"
 
@@ -188,6 +189,41 @@ TEST_F(MppiTest, CollisionTermsAreZeroAtHomeAndPositiveInContact) {
   EXPECT_EQ(costOf("hand_collision"), 0.0);
   goals.hand->addCapsule({tcp.translation() + Eigen::Vector3d(0, 0.6, 0), tcp.translation() + Eigen::Vector3d(0, -0.05, 0), 0.02});
   EXPECT_GT(costOf("hand_collision"), 1000.0);
+}
+
+// The self-collision term tests a link pair's spheres only where the pair's bounding spheres meet: on
+// random configurations, folded ones among them, its cost is the sum over every sphere pair of every
+// configured link pair.
+TEST_F(MppiTest, SelfCollisionBoundCullsChangeNoCost) {
+  RolloutKinematics kin(chain_, collision_);
+  SelfCollisionCost term(kin, SelfCollisionCostConfig{});
+  PreparedGoals<double> g;
+  g.prepare(MpcGoals{});
+  std::mt19937 rng(7);
+  int in_contact = 0;
+  for (int n = 0; n < 30000; ++n) {
+    auto k = std::make_unique<StepKinematics<double>>();
+    const Vec7 q = randomQ(rng);
+    for (int j = 0; j < kDof; ++j) k->q[j] = q[j];
+    kin.compute(*k);
+    for (int l = 0; l < static_cast<int>(collision_.links.size()); ++l) kin.needSpheres(*k, l);
+    double all_pairs = 0;
+    for (const auto& [a, b] : collision_.self_pairs)
+      for (int i = collision_.links[a].first; i < collision_.links[a].first + collision_.links[a].count; ++i)
+        for (int j = collision_.links[b].first; j < collision_.links[b].first + collision_.links[b].count; ++j) {
+          const double d = std::sqrt(std::pow(k->sphere[i][0] - k->sphere[j][0], 2) + std::pow(k->sphere[i][1] - k->sphere[j][1], 2) +
+                                     std::pow(k->sphere[i][2] - k->sphere[j][2], 2));
+          all_pairs += std::max(collision_.spheres[i][3] + collision_.spheres[j][3] - d, 0.0);
+        }
+    auto fresh = std::make_unique<StepKinematics<double>>();  // the term requests its own spheres
+    for (int j = 0; j < kDof; ++j) fresh->q[j] = q[j];
+    kin.compute(*fresh);
+    double cost = 0;
+    term.add(*fresh, g, cost);
+    ASSERT_NEAR(cost, 5000.0 * all_pairs, 1e-9 * (1 + cost)) << "configuration " << n;
+    in_contact += all_pairs > 0;
+  }
+  EXPECT_GT(in_contact, 40) << "too few folded configurations to test the cull";
 }
 
 TEST_F(MppiTest, SameSeedSamePlanOtherSeedOtherPlan) {

@@ -27,8 +27,7 @@ inline void fields(ConfigFields& f, ObstacleCostConfig& c) {
 // Shape provides active(g); params(g): its parameters for this iteration as scalars (derived ones computed
 // once per call, held in registers); near2(p, P): the squared distance from a point to the shape's core
 // (point, segment, box) and size(P) its radius around that core, for the culling tests; distance(p, P)
-// the signed distance to its surface and distanceFromNear2(p, d2, P) the same from near2's value;
-// narrow(P, c, reach) the parameters with only the parts a sphere of that centre and radius may reach
+// the signed distance to its surface; narrow(P, c, reach) the parameters with only the parts a sphere of that centre and radius may reach
 // (a shape of one part returns P) and none(P) whether no part is left; cullSize(P) the radius around
 // cull2's core that holds the whole shape.
 template <typename Shape>
@@ -73,8 +72,7 @@ class SphereObstacleCost final : public CostTermT<SphereObstacleCost<Shape>> {
         for (int i = groups[gi].first; i < groups[gi].first + groups[gi].count; ++i) {
           const int s = kin_.groupSpheres()[i];
           const S reach = kin_.radius<S>(s) + margin;
-          const V d2 = Shape::near2(k.sphere[s], Pl);
-          sum = sum + simd::vmax(reach - Shape::distanceFromNear2(k.sphere[s], d2, Pl), V{});
+          sum = sum + simd::vmax(reach - Shape::distance(k.sphere[s], Pl), V{});
         }
       }
     }
@@ -128,8 +126,6 @@ struct TableShape : OnePart<TableShape> {
   }
   template <typename V, typename S>
   static V distance(const V p[3], const Params<S>& P) { return geometry::boxDistance(p, P.c, P.h); }
-  template <typename V, typename S>
-  static V distanceFromNear2(const V p[3], const V&, const Params<S>& P) { return distance(p, P); }  // inside: not from d2
 };
 
 // The hand: the palm sphere and the capsules over the fingers, the thumb and the forearm (HandObstacle).
@@ -210,13 +206,6 @@ struct HandShape {
     for (int i = 0; i < P.n; ++i) d = simd::vmin(d, simd::vsqrt(P.capsule[i].distance2(p)) - P.capsule_r[i]);
     return d;
   }
-  // One part left: from near2's value; else each part's own distance.
-  template <typename V, typename S>
-  static V distanceFromNear2(const V p[3], const V& d2, const Params<S>& P) {
-    if (P.n == 0) return simd::vsqrt(d2) - P.r;
-    if (!P.sphere && P.n == 1) return simd::vsqrt(d2) - P.capsule_r[0];
-    return distance(p, P);
-  }
 };
 
 // The capsule from the camera to the hand centre: the robot must not come between them.
@@ -244,8 +233,6 @@ struct OcclusionShape : OnePart<OcclusionShape> {
   static V cull2(const V p[3], const Params<S>& P) { return P.segment.lineDistance2(p); }
   template <typename V, typename S>
   static V distance(const V p[3], const Params<S>& P) { return simd::vsqrt(near2(p, P)) - P.radius; }
-  template <typename V, typename S>
-  static V distanceFromNear2(const V*, const V& d2, const Params<S>& P) { return simd::vsqrt(d2) - P.radius; }
 };
 
 }  // namespace handover
