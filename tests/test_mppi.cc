@@ -196,16 +196,19 @@ TEST_F(MppiTest, CollisionTermsAreZeroAtHomeAndPositiveInContact) {
 // configured link pair.
 TEST_F(MppiTest, SelfCollisionBoundCullsChangeNoCost) {
   RolloutKinematics kin(chain_, collision_);
-  SelfCollisionCost term(kin, SelfCollisionCostConfig{});
+  const SelfCollisionCostConfig config;
+  SelfCollisionCost term(kin, config);
   PreparedGoals<double> g;
   g.prepare(MpcGoals{});
+  auto k = std::make_unique<StepKinematics<double>>();
   std::mt19937 rng(7);
   int in_contact = 0;
   for (int n = 0; n < 30000; ++n) {
-    auto k = std::make_unique<StepKinematics<double>>();
     const Vec7 q = randomQ(rng);
     for (int j = 0; j < kDof; ++j) k->q[j] = q[j];
-    kin.compute(*k);
+    kin.compute(*k);  // no sphere centres yet: the term asks for the ones it tests
+    double cost = 0;
+    term.add(*k, g, cost);
     for (int l = 0; l < static_cast<int>(collision_.links.size()); ++l) kin.needSpheres(*k, l);
     double all_pairs = 0;
     for (const auto& [a, b] : collision_.self_pairs)
@@ -215,12 +218,7 @@ TEST_F(MppiTest, SelfCollisionBoundCullsChangeNoCost) {
                                      std::pow(k->sphere[i][2] - k->sphere[j][2], 2));
           all_pairs += std::max(collision_.spheres[i][3] + collision_.spheres[j][3] - d, 0.0);
         }
-    auto fresh = std::make_unique<StepKinematics<double>>();  // the term requests its own spheres
-    for (int j = 0; j < kDof; ++j) fresh->q[j] = q[j];
-    kin.compute(*fresh);
-    double cost = 0;
-    term.add(*fresh, g, cost);
-    ASSERT_NEAR(cost, 5000.0 * all_pairs, 1e-9 * (1 + cost)) << "configuration " << n;
+    ASSERT_NEAR(cost, config.weight * all_pairs, 1e-9 * (1 + cost)) << "configuration " << n;
     in_contact += all_pairs > 0;
   }
   EXPECT_GT(in_contact, 40) << "too few folded configurations to test the cull";

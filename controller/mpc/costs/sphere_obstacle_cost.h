@@ -27,9 +27,9 @@ inline void fields(ConfigFields& f, ObstacleCostConfig& c) {
 // Shape provides active(g); params(g): its parameters for this iteration as scalars (derived ones computed
 // once per call, held in registers); near2(p, P): the squared distance from a point to the shape's core
 // (point, segment, box) and size(P) its radius around that core, for the culling tests; distance(p, P)
-// the signed distance to its surface; narrow(P, c, reach) the parameters with only the parts a sphere of that centre and radius may reach
-// (a shape of one part returns P) and none(P) whether no part is left; cullSize(P) the radius around
-// cull2's core that holds the whole shape.
+// the signed distance to its surface; narrow(P, c, reach) the parameters with only the parts a sphere of
+// that centre and radius may reach (a shape of one part returns P) and none(P) whether no part is left;
+// cullSize(P) the radius around cull2's core that holds the whole shape.
 template <typename Shape>
 class SphereObstacleCost final : public CostTermT<SphereObstacleCost<Shape>> {
  public:
